@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(ghostball VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GHOSTBALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings as errors on our own code only; third-party headers come in as SYSTEM.
+add_library(ghostball_warnings INTERFACE)
+target_compile_options(ghostball_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+if(GHOSTBALL_SANITIZE)
+  target_compile_options(ghostball_warnings INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(ghostball_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Every component includes the others as "component/header.h" from the repository root.
+set(GHOSTBALL_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(physics)
+add_subdirectory(protocol)
+add_subdirectory(agent)
+add_subdirectory(server-sim)
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)

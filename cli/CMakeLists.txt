@@ -1,0 +1,8 @@
+# cli: the `ghostball` tools executable, over a small library the tests use too.
+add_library(ghostball_tools json_io.cpp conform.cpp bench.cpp)
+target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_tools PUBLIC ghostball_physics nlohmann_json::nlohmann_json
+  PRIVATE ghostball_warnings)
+
+add_executable(ghostball main.cpp)
+target_link_libraries(ghostball PRIVATE ghostball_tools CLI11::CLI11 ghostball_warnings)

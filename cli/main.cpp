@@ -1,0 +1,173 @@
+// ghostball: the project's tools executable (simulate, check conformance, benchmark, demo).
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "cli/bench.h"
+#include "cli/conform.h"
+#include "cli/json_io.h"
+#include "physics/preconditions.h"
+#include "physics/rack.h"
+#include "physics/rng.h"
+#include "physics/simulator.h"
+
+namespace {
+
+using namespace ghostball;
+
+std::string readAll(const std::string& path) {
+  if (path == "-") {
+    return {std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+  }
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void printEvent(std::ostream& os, const physics::Event& e) {
+  os << std::fixed << std::setprecision(6) << std::setw(10) << e.time << "  " << std::left
+     << std::setw(15) << physics::eventTypeName(e.type) << std::right << " ball " << std::setw(2)
+     << e.ball1;
+  if (e.type == physics::EventType::kBallCollision) os << " with " << std::setw(2) << e.ball2;
+  if (e.type == physics::EventType::kRailCollision) os << " on " << physics::railName(e.rail);
+  if (e.type == physics::EventType::kPocketed) os << " in " << physics::pocketName(e.pocket);
+  if (e.type == physics::EventType::kStateChange) {
+    os << " -> " << physics::ballStateName(e.ball1_after.state);
+  }
+  os << "\n";
+}
+
+void printTable(std::ostream& os, const physics::TableState& s) {
+  os << "ball  state          x (m)     y (m)\n";
+  for (const physics::Ball& b : s) {
+    os << std::setw(4) << b.id << "  " << std::left << std::setw(13)
+       << physics::ballStateName(b.state) << std::right << std::fixed << std::setprecision(4)
+       << std::setw(8) << b.pos.x << std::setw(10) << b.pos.y << "\n";
+  }
+}
+
+int runDemo(std::uint64_t seed) {
+  physics::Rng rng(seed);
+  physics::TableState table = physics::rackEightBall(rng);
+  // The FastFiz client's default break: centre ball, 5° elevation, straight at the rack.
+  const physics::ShotParams shot{0.0, 0.0, 5.0, 270.0, 6.0};
+  physics::EventLog log;
+  physics::Simulator sim;
+  const physics::ShotOutcome out = sim.simulate(table, shot, &log);
+  std::cout << "Break from FastFiz's 8-ball rack (seed " << seed << "): a=0 b=0 theta=5 phi=270 "
+            << "v=6\n";
+  if (!out.ok()) {
+    std::cout << "shot failed: " << physics::shotErrorName(out.error) << "\n";
+    return 1;
+  }
+  for (const physics::Event& e : log) printEvent(std::cout, e);
+  std::cout << "\n" << out.summary.num_events << " events, " << std::setprecision(3)
+            << out.summary.duration << " s; pocketed:";
+  for (int k = 0; k < out.summary.num_pocketed; ++k) {
+    std::cout << " " << out.summary.pocketed[k].ball << " ("
+              << physics::pocketName(out.summary.pocketed[k].pocket) << ")";
+  }
+  if (out.summary.num_pocketed == 0) std::cout << " none";
+  std::cout << "\n\n";
+  printTable(std::cout, table);
+  return 0;
+}
+
+int runSim(const std::string& path, bool with_events) {
+  const nlohmann::json in = nlohmann::json::parse(readAll(path));
+  physics::TableState table =
+      cli::tableStateFromJson(in.contains("input") ? in.at("input") : in.at("table"));
+  const physics::ShotParams shot = cli::shotFromJson(in.at("shot"));
+  physics::EventLog log;
+  physics::Simulator sim;
+  const physics::ShotOutcome out = sim.simulate(table, shot, with_events ? &log : nullptr);
+  nlohmann::json j;
+  j["outcome"] = out.ok() ? "ok" : "error";
+  j["error"] = out.ok() ? nlohmann::json(nullptr) : nlohmann::json(physics::shotErrorName(out.error));
+  j["precondition"] = {{"bits", out.precondition_bits},
+                       {"flags", physics::preconditionBitNames(out.precondition_bits)}};
+  j["output"] = cli::tableStateToJson(table);
+  j["summary"] = cli::summaryToJson(out.summary);
+  if (with_events) {
+    j["events"] = nlohmann::json::array();
+    for (const physics::Event& e : log) j["events"].push_back(cli::eventToJson(e));
+  }
+  std::cout << j.dump(2) << "\n";
+  return out.ok() ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ghostball: FastFiz-exact pool physics tools"};
+  app.require_subcommand(1);
+
+  std::uint64_t demo_seed = 1;
+  auto* demo = app.add_subcommand("demo", "Break from the racked state; print events and table");
+  demo->add_option("--seed", demo_seed, "Seed of the rack dither")->capture_default_str();
+
+  std::string sim_input = "-";
+  bool sim_no_events = false;
+  auto* sim = app.add_subcommand(
+      "sim", "Simulate one shot: JSON {table|input: {balls:[...]}, shot: {a,b,theta,phi,v}}");
+  sim->add_option("input", sim_input, "JSON file, or - for stdin")->capture_default_str();
+  sim->add_flag("--no-events", sim_no_events, "Leave the event log out of the output");
+
+  std::vector<std::string> conform_files;
+  int conform_show = 20;
+  auto* conform = app.add_subcommand("conform", "Run fixture files and compare with FastFiz");
+  conform->add_option("files", conform_files, "Fixture files (shared FastFiz schema)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  conform->add_option("--show", conform_show, "How many mismatches to list")->capture_default_str();
+
+  std::string bench_what = "physics";
+  std::string bench_fixtures = "../shared/fixtures/fastfiz/physics.json";
+  int bench_repeats = 3;
+  int bench_count = 2000;
+  auto* bench = app.add_subcommand("bench", "Benchmark: shots/s, events/s and a signature");
+  bench->add_option("what", bench_what, "What to benchmark")
+      ->check(CLI::IsMember({"physics"}))
+      ->capture_default_str();
+  bench->add_option("--fixtures", bench_fixtures, "physics.json to include (skipped if absent)")
+      ->capture_default_str();
+  bench->add_option("--repeats", bench_repeats, "Best of this many runs")->capture_default_str();
+  bench->add_option("--count", bench_count, "Shots per generated workload")->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*demo) return runDemo(demo_seed);
+    if (*sim) return runSim(sim_input, !sim_no_events);
+    if (*conform) {
+      int status = 0;
+      for (const std::string& f : conform_files) {
+        const cli::ConformReport r = cli::conformFile(f);
+        cli::printReport(std::cout, r, conform_show);
+        if (r.matched != r.total) status = 1;
+      }
+      return status;
+    }
+    if (*bench) {
+      std::vector<cli::BenchResult> results;
+      std::ifstream probe(bench_fixtures);
+      if (probe) {
+        results.push_back(cli::runWorkload(cli::fixtureWorkload(bench_fixtures), bench_repeats));
+      } else {
+        std::cerr << "bench: " << bench_fixtures << " not found, fixture workload skipped\n";
+      }
+      results.push_back(cli::runWorkload(cli::breakWorkload(bench_count, 1), bench_repeats));
+      results.push_back(cli::runWorkload(cli::typicalWorkload(bench_count, 2), bench_repeats));
+      cli::printBench(std::cout, results);
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ghostball: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+# physics: the FastFiz-exact event simulator. Depends on nothing else in the project.
+add_library(ghostball_physics
+  ball.cpp
+  collisions.cpp
+  cue_strike.cpp
+  events.cpp
+  motion.cpp
+  preconditions.cpp
+  quartic.cpp
+  rack.cpp
+  rng.cpp
+  simulator.cpp
+  table.cpp
+  table_state.cpp
+)
+target_include_directories(ghostball_physics PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_physics PUBLIC GSL::gsl PRIVATE ghostball_warnings)

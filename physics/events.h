@@ -1,0 +1,66 @@
+// What happened during a shot: the event log (optional) and the always-kept summary.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "physics/ball.h"
+#include "physics/table.h"
+
+namespace ghostball::physics {
+
+// Event::Type, with FastFiz's integer values.
+enum class EventType : std::uint8_t {
+  kNoEvent = 0,
+  kStateChange = 1,
+  kBallCollision = 2,
+  kRailCollision = 3,
+  kPocketed = 4,
+  kCueStrike = 5,
+  kMiscue = 6,  // never produced
+  kUnknown = 7,
+};
+
+std::string_view eventTypeName(EventType t);  // "BALL_COLLISION", ...
+
+struct Event {
+  double time = 0.0;  // s since the strike
+  EventType type = EventType::kNoEvent;
+  BallId ball1 = kUnknownBall;
+  BallId ball2 = kUnknownBall;  // set for kBallCollision only
+  Rail rail = Rail::kUnknown;   // set for kRailCollision only
+  Pocket pocket = Pocket::kUnknown;  // set for kPocketed only
+  Ball ball1_after;  // ball1 just after the event was applied
+  Ball ball2_after;  // ball2 likewise (collisions only)
+};
+
+using EventLog = std::vector<Event>;
+
+struct PocketedBall {
+  BallId ball = kUnknownBall;
+  Pocket pocket = Pocket::kUnknown;
+};
+
+// Everything the rules and the planner ask of a shot, gathered while it runs.
+struct ShotSummary {
+  std::array<PocketedBall, 16> pocketed{};  // in the order they dropped
+  int num_pocketed = 0;
+  BallId first_collision_ball1 = kUnknownBall;  // first BALL_COLLISION's balls, or unknown
+  BallId first_collision_ball2 = kUnknownBall;
+  int rail_contacts = 0;                     // every RAIL_COLLISION, any ball
+  int rail_contacts_after_first_contact = 0;  // any ball, after the first ball collision
+  bool scratch = false;                       // cue ball pocketed
+  // Largest ball1 y among the events after the strike up to and including the first ball
+  // collision (FastFiz's behind-the-line test, spec §10.4); -1 if there were none.
+  double max_ball1_y_to_first_contact = -1.0;
+  int num_events = 0;     // including the CUE_STRIKE
+  double duration = 0.0;  // s, time of the last event
+
+  // FastFiz's getFirstBallHit: ball2 of the first ball collision, or UNKNOWN_ID.
+  BallId firstBallHit() const { return first_collision_ball2; }
+  bool wasPocketed(BallId id) const;
+};
+
+}  // namespace ghostball::physics

@@ -1,0 +1,344 @@
+#include "physics/simulator.h"
+
+#include <gsl/gsl_poly.h>
+
+#include <cmath>
+
+#include "physics/collisions.h"
+#include "physics/constants.h"
+#include "physics/cue_strike.h"
+#include "physics/motion.h"
+#include "physics/preconditions.h"
+#include "physics/quartic.h"
+
+namespace ghostball::physics {
+namespace {
+
+constexpr double R = kBallRadius;
+
+// Internal early exit for the POOLFIZ_ERROR and zero-vector failures (no heap, no throw).
+struct Failure {
+  ShotError error;
+};
+
+void recordEvent(ShotSummary& summary, const Event& e) {
+  ++summary.num_events;
+  summary.duration = e.time;
+  const bool before_contact = summary.first_collision_ball2 == kUnknownBall;
+  if (e.type != EventType::kCueStrike && before_contact &&
+      e.ball1_after.pos.y > summary.max_ball1_y_to_first_contact) {
+    summary.max_ball1_y_to_first_contact = e.ball1_after.pos.y;
+  }
+  switch (e.type) {
+    case EventType::kBallCollision:
+      if (before_contact) {
+        summary.first_collision_ball1 = e.ball1;
+        summary.first_collision_ball2 = e.ball2;
+      }
+      break;
+    case EventType::kRailCollision:
+      ++summary.rail_contacts;
+      if (!before_contact) ++summary.rail_contacts_after_first_contact;
+      break;
+    case EventType::kPocketed:
+      if (summary.num_pocketed < static_cast<int>(summary.pocketed.size())) {
+        summary.pocketed[summary.num_pocketed++] = {e.ball1, e.pocket};
+      }
+      if (e.ball1 == kCueBall) summary.scratch = true;
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace
+
+std::string_view shotErrorName(ShotError e) {
+  switch (e) {
+    case ShotError::kNone: return "OK";
+    case ShotError::kInvalidCueParams: return "INVALID_CUE_PARAMS";
+    case ShotError::kPoolfizError: return "POOLFIZ_ERROR";
+    case ShotError::kZeroVector: return "ZERO_VECTOR";
+  }
+  return "UNKNOWN_ERROR";
+}
+
+void Simulator::push(double time, EventType type, int i, int j, std::uint8_t where) {
+  queue_[queue_size_++] = {time, next_seq_++, type, static_cast<std::int8_t>(i),
+                           static_cast<std::int8_t>(j), where};
+}
+
+Simulator::Pending Simulator::popEarliest() {
+  int best = 0;
+  for (int k = 1; k < queue_size_; ++k) {
+    const Pending& p = queue_[k];
+    const Pending& b = queue_[best];
+    if (p.time < b.time || (p.time == b.time && p.seq < b.seq)) best = k;
+  }
+  const Pending e = queue_[best];
+  queue_[best] = queue_[--queue_size_];
+  return e;
+}
+
+void Simulator::removeInvolving(int ball) {
+  int kept = 0;
+  for (int k = 0; k < queue_size_; ++k) {
+    if (queue_[k].i != ball && queue_[k].j != ball) queue_[kept++] = queue_[k];
+  }
+  queue_size_ = kept;
+}
+
+bool Simulator::fixOverlap(TableState& state) const {
+  constexpr double kContact2 = 4.0 * R * R;
+  for (int pass = 0; pass < kMaxOverlapPasses; ++pass) {
+    bool overlapped = false;
+    for (int i = 0; i < state.count; ++i) {
+      Ball& bi = state.balls[i];
+      if (!isInPlay(bi.state)) continue;
+      for (int j = 0; j < i; ++j) {
+        Ball& bj = state.balls[j];
+        if (!isInPlay(bj.state)) continue;
+        const Vec2 d = bi.pos - bj.pos;
+        if (kContact2 - normSquared(d) <= 0.0) continue;
+        overlapped = true;
+        bi.pos += d / norm(d) * kOverlapNudge;
+        const Vec2 back = bj.pos - bi.pos;
+        bj.pos += back / norm(back) * kOverlapNudge;
+      }
+    }
+    if (!overlapped) return true;
+  }
+  return false;
+}
+
+void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b2) {
+  const Ball& ball1 = state.balls[i];
+  const Ball& ball2 = state.balls[j];
+  if (!isInPlay(ball2.state)) return;
+  Vec2 h1;
+  double mu1 = 0.0;
+  if (!frictionDirection(ball1, h1, mu1)) return;
+  Vec2 accel2;  // μ2·ĥ2
+  if (isMoving(ball2.state)) {
+    Vec2 h2;
+    double mu2 = 0.0;
+    if (!frictionDirection(ball2, h2, mu2)) return;
+    accel2 = h2 * mu2;
+  }
+  const Vec2 c = ball2.pos - ball1.pos;
+  const Vec2 b = ball2.vel - ball1.vel;
+  const Vec2 a = (h1 * mu1 - accel2) * (0.5 * kGravity);
+  const double coeffs[5] = {normSquared(c) - 4.0 * R * R, 2.0 * dot(b, c),
+                            normSquared(b) + 2.0 * dot(a, c), 2.0 * dot(a, b), normSquared(a)};
+  const bool separating = dot(ball1.pos - ball2.pos, ball1.vel - ball2.vel) > 0.0;
+  const double min_root = separating ? kNearFutureEpsilon : 0.0;
+  // Beyond either ball's next state change the event is removed before it can fire.
+  double horizon = transitionTime(ball1);
+  const double t2 = transitionTime(ball2);
+  if (isMoving(ball2.state) && t2 < horizon) horizon = t2;
+  double root = 0.0;
+  if (!earliestRoot(coeffs, min_root, horizon, root)) return;
+  const bool same_pair = (i == b1 && j == b2) || (i == b2 && j == b1);
+  if (same_pair && root < kNearFutureEpsilon) return;
+  push(now_ + root, EventType::kBallCollision, i, j, 0);
+}
+
+void Simulator::predictBoundary(const TableState& state, int b) {
+  const Ball& ball = state.balls[b];
+  Vec2 h;
+  double mu = 0.0;
+  if (!isMoving(ball.state) || !frictionDirection(ball, h, mu)) return;
+  const double k = 0.5 * mu * kGravity;
+  const Vec2 p = ball.pos;
+  const Vec2 v = ball.vel;
+  constexpr double W = kTableWidth;
+  constexpr double L = kTableLength;
+  constexpr double d = kCornerPocketInset;
+
+  double best_time = 0.0;
+  EventType best_type = EventType::kNoEvent;
+  std::uint8_t best_where = 0;
+  auto consider = [&](double alpha, double beta, double gamma, bool is_rail, auto classify_hit) {
+    double r0 = 0.0;
+    double r1 = 0.0;
+    const int n = gsl_poly_solve_quadratic(alpha, beta, gamma, &r0, &r1);
+    double root;
+    if (n >= 1 && r0 >= 0.0) {
+      root = r0;
+    } else if (n == 2 && r1 >= 0.0) {
+      root = r1;
+    } else {
+      return;
+    }
+    const double t = now_ + root;
+    if (is_rail && !fgreater(t, now_)) return;
+    if (best_type != EventType::kNoEvent && !(t < best_time)) return;
+    best_time = t;
+    classify_hit(root, best_type, best_where);
+  };
+  auto rail = [](Rail r) {
+    return [r](double, EventType& type, std::uint8_t& where) {
+      type = EventType::kRailCollision;
+      where = static_cast<std::uint8_t>(r);
+    };
+  };
+  auto pocket = [](Pocket pk) {
+    return [pk](double, EventType& type, std::uint8_t& where) {
+      type = EventType::kPocketed;
+      where = static_cast<std::uint8_t>(pk);
+    };
+  };
+  // A side line is a pocket inside the window at the moment of contact, else a rail (§1).
+  auto side = [&](Rail below, Pocket middle, Rail above) {
+    return [=](double tau, EventType& type, std::uint8_t& where) {
+      const double y_hit = p.y + v.y * tau - k * h.y * tau * tau;
+      if (y_hit < kSidePocketLowY) {
+        type = EventType::kRailCollision;
+        where = static_cast<std::uint8_t>(below);
+      } else if (y_hit > kSidePocketHighY) {
+        type = EventType::kRailCollision;
+        where = static_cast<std::uint8_t>(above);
+      } else {
+        type = EventType::kPocketed;
+        where = static_cast<std::uint8_t>(middle);
+      }
+    };
+  };
+  consider(-k * h.y, v.y, p.y - R, true, rail(Rail::kS));
+  consider(-k * h.y, v.y, p.y - L + R, true, rail(Rail::kN));
+  consider(-k * h.x, v.x, p.x - R, true, side(Rail::kSW, Pocket::kW, Rail::kNW));
+  consider(-k * h.x, v.x, p.x - W + R, true, side(Rail::kSE, Pocket::kE, Rail::kNE));
+  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y - d - R, false, pocket(Pocket::kSW));
+  consider(k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W, false, pocket(Pocket::kSE));
+  consider(k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L, false, pocket(Pocket::kNW));
+  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
+  if (best_type != EventType::kNoEvent) push(best_time, best_type, b, -1, best_where);
+}
+
+void Simulator::predictAfter(const TableState& state, int b1, int b2) {
+  // Order matters for ties (§6.3): transitions, then pairs, then boundaries.
+  for (int b : {b1, b2}) {
+    if (b < 0) continue;
+    const double tau = transitionTime(state.balls[b]);
+    if (tau >= 0.0) push(now_ + tau, EventType::kStateChange, b, -1, 0);
+  }
+  for (int i = 0; i < state.count; ++i) {
+    const Ball& bi = state.balls[i];
+    if (!isMoving(bi.state)) continue;
+    const bool i_involved = i == b1 || i == b2;
+    for (int j = 0; j < state.count; ++j) {
+      if (j == i || (!i_involved && j != b1 && j != b2)) continue;
+      const Ball& bj = state.balls[j];
+      if (isMoving(bj.state) && bj.id < bi.id) continue;  // each moving pair once, lower id first
+      predictPair(state, i, j, b1, b2);
+    }
+  }
+  for (int b : {b1, b2}) {
+    if (b >= 0) predictBoundary(state, b);
+  }
+}
+
+ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* log,
+                           bool stop_at_contact) {
+  ShotOutcome out;
+  int cue = state.indexOf(kCueBall);
+  if (cue < 0) {
+    // FastFiz appends a missing cue ball as NOTINPLAY at (0, 0) (§8).
+    if (!state.setBall(kCueBall, BallState::kNotInPlay, {})) {
+      out.error = ShotError::kPoolfizError;
+      return out;
+    }
+    cue = state.count - 1;
+  }
+  out.precondition_bits = checkShotPreconditions(state, shot);
+  if (out.precondition_bits != 0) {
+    out.error = ShotError::kInvalidCueParams;
+    return out;
+  }
+
+  queue_size_ = 0;
+  next_seq_ = 0;
+  now_ = 0.0;
+  push(0.0, EventType::kCueStrike, cue, -1, 0);
+  for (int iteration = 0; queue_size_ > 0; ++iteration) {
+    if (iteration >= kMaxLoopIterations - 1) {
+      out.error = ShotError::kPoolfizError;
+      return out;
+    }
+    const Pending e = popEarliest();
+    if (e.time < now_) {
+      out.error = ShotError::kPoolfizError;
+      return out;
+    }
+    const double dt = e.time - now_;
+    for (Ball& b : state) {
+      if (isInPlay(b.state) && !advance(b, dt)) {
+        out.error = ShotError::kZeroVector;
+        return out;
+      }
+    }
+    if (!fixOverlap(state)) {
+      out.error = ShotError::kPoolfizError;
+      return out;
+    }
+    now_ = e.time;
+
+    Ball& ball1 = state.balls[e.i];
+    Event ev;
+    ev.time = e.time;
+    ev.type = e.type;
+    ev.ball1 = ball1.id;
+    switch (e.type) {
+      case EventType::kCueStrike:
+        if (isInPlay(ball1.state)) applyCueStrike(ball1, shot);
+        break;
+      case EventType::kStateChange:
+        classify(ball1);
+        break;
+      case EventType::kBallCollision:
+        ev.ball2 = state.balls[e.j].id;
+        if (stop_at_contact) {
+          out.summary.first_collision_ball1 = ev.ball1;
+          out.summary.first_collision_ball2 = ev.ball2;
+          return out;
+        }
+        resolveBallCollision(ball1, state.balls[e.j]);
+        break;
+      case EventType::kRailCollision:
+        ev.rail = static_cast<Rail>(e.where);
+        resolveRailCollision(ball1, ev.rail);
+        break;
+      case EventType::kPocketed:
+        ev.pocket = static_cast<Pocket>(e.where);
+        resolvePocketed(ball1, ev.pocket);
+        break;
+      default:
+        break;
+    }
+    removeInvolving(e.i);
+    if (e.j >= 0) removeInvolving(e.j);
+    predictAfter(state, e.i, e.j);
+
+    ev.ball1_after = ball1;
+    if (e.j >= 0) ev.ball2_after = state.balls[e.j];
+    recordEvent(out.summary, ev);
+    if (log) log->push_back(ev);
+  }
+  return out;
+}
+
+ShotOutcome Simulator::simulate(TableState& state, const ShotParams& shot, EventLog* log) {
+  return run(state, shot, log, false);
+}
+
+BallId Simulator::firstBallHit(const TableState& state, const ShotParams& shot) {
+  TableState copy = state;
+  return run(copy, shot, nullptr, true).summary.first_collision_ball2;
+}
+
+ShotOutcome simulateShot(TableState& state, const ShotParams& shot, EventLog* log) {
+  Simulator sim;
+  return sim.simulate(state, shot, log);
+}
+
+}  // namespace ghostball::physics
