@@ -9,9 +9,20 @@ namespace ghostball::physics {
 // like GSL, when c[4] == 0 or the solver fails.
 bool earliestRootGsl(const double c[5], double min_root, double& root);
 
-// The same choice, computed by a specialised solver that looks for the first sign change of
-// the quartic on [min_root, horizon] and only defers to GSL where GSL's rounding decides the
-// answer (grazing contacts, near-double roots). Roots beyond `horizon` are reported as absent.
-bool earliestRoot(const double c[5], double min_root, double horizon, double& root);
+// What a scan of the contact quartic on [t0, t1] proved (t0 >= 0).
+enum class RootScan {
+  kNoRoot,      // f > 0 on the whole interval, by a margin no GSL rounding can cross
+  kSimpleRoot,  // the first root in the interval is simple and isolated; `root` holds it to
+                // about 1e-15 relative (GSL's own value may differ in the last bits)
+  kUndecided,   // f starts near zero, or a graze / near-double root: only GSL can decide
+};
+
+// Bernstein-basis subdivision scan for the first root of the quartic in [t0, t1]. Cheap
+// (no allocation, tens of flops per piece) and conservative: whenever it cannot prove the
+// answer it says kUndecided.
+RootScan scanForFirstRoot(const double c[5], double t0, double t1, double& root);
+
+// True if the scan proves there is no root in [t0, t1].
+bool quarticClearlyPositive(const double c[5], double t0, double t1);
 
 }  // namespace ghostball::physics

@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_poly.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/collisions.h"
@@ -63,21 +64,43 @@ std::string_view shotErrorName(ShotError e) {
   return "UNKNOWN_ERROR";
 }
 
-void Simulator::push(double time, EventType type, int i, int j, std::uint8_t where) {
+void Simulator::push(double time, EventType type, int i, int j, std::uint8_t where, bool exact) {
   queue_[queue_size_++] = {time, next_seq_++, type, static_cast<std::int8_t>(i),
-                           static_cast<std::int8_t>(j), where};
+                           static_cast<std::int8_t>(j), where, exact};
 }
 
 Simulator::Pending Simulator::popEarliest() {
-  int best = 0;
-  for (int k = 1; k < queue_size_; ++k) {
-    const Pending& p = queue_[k];
-    const Pending& b = queue_[best];
-    if (p.time < b.time || (p.time == b.time && p.seq < b.seq)) best = k;
+  // FastFiz takes the earliest time, the earliest insertion on a tie. An inexact time counts
+  // as kLazyWindow earlier than it is, so that it is made exact before anything it could
+  // precede or tie with is taken.
+  for (;;) {
+    int best = -1;
+    double best_key = 0.0;
+    for (int k = 0; k < queue_size_; ++k) {
+      const Pending& p = queue_[k];
+      const double key = p.exact ? p.time : p.time - kLazyWindow;
+      if (best < 0 || key < best_key ||
+          (key == best_key && (!p.exact || queue_[best].exact) && p.seq < queue_[best].seq)) {
+        best = k;
+        best_key = key;
+      }
+    }
+    Pending& e = queue_[best];
+    if (!e.exact) {
+      const LazyRoot& lazy = lazy_roots_[e.i][e.j];
+      double root = 0.0;
+      if (!earliestRootGsl(lazy.coeffs, lazy.min_root, root)) {
+        queue_[best] = queue_[--queue_size_];  // GSL sees no root after all: no event
+        continue;
+      }
+      e.time = lazy.base + root;
+      e.exact = true;
+      continue;
+    }
+    const Pending out = e;
+    queue_[best] = queue_[--queue_size_];
+    return out;
   }
-  const Pending e = queue_[best];
-  queue_[best] = queue_[--queue_size_];
-  return e;
 }
 
 void Simulator::removeInvolving(int ball) {
@@ -88,23 +111,55 @@ void Simulator::removeInvolving(int ball) {
   queue_size_ = kept;
 }
 
-bool Simulator::fixOverlap(TableState& state) const {
+bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   constexpr double kContact2 = 4.0 * R * R;
+  // The previous call left no overlap, and balls that did not move cannot have created one,
+  // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
+  // passes would change anything. Only then run them, exactly as FastFiz does.
+  bool any = false;
+  for (int i = 0; i < state.count && !any; ++i) {
+    const Ball& bi = state.balls[i];
+    if (!isInPlay(bi.state)) continue;
+    for (int j = 0; j < i; ++j) {
+      if (((moved >> i) & 1u) == 0 && ((moved >> j) & 1u) == 0) continue;
+      const Ball& bj = state.balls[j];
+      if (!isInPlay(bj.state)) continue;
+      if (kContact2 - normSquared(bi.pos - bj.pos) > 0.0) {
+        any = true;
+        break;
+      }
+    }
+  }
+  if (!any) return true;
+  // A pass moves a ball by at most 15 × 1e-11 m, so within 100 passes only pairs closer than
+  // 2R + 1e-7 m can ever overlap. Running FastFiz's passes over just those pairs, in its
+  // loop order, performs the very same nudges in the same order.
+  constexpr double kNear2 = (2.0 * R + 1e-7) * (2.0 * R + 1e-7);
+  std::int8_t near_i[kMaxBalls * (kMaxBalls - 1) / 2];
+  std::int8_t near_j[kMaxBalls * (kMaxBalls - 1) / 2];
+  int near_count = 0;
+  for (int i = 0; i < state.count; ++i) {
+    if (!isInPlay(state.balls[i].state)) continue;
+    for (int j = 0; j < i; ++j) {
+      if (!isInPlay(state.balls[j].state)) continue;
+      if (normSquared(state.balls[i].pos - state.balls[j].pos) < kNear2) {
+        near_i[near_count] = static_cast<std::int8_t>(i);
+        near_j[near_count] = static_cast<std::int8_t>(j);
+        ++near_count;
+      }
+    }
+  }
   for (int pass = 0; pass < kMaxOverlapPasses; ++pass) {
     bool overlapped = false;
-    for (int i = 0; i < state.count; ++i) {
-      Ball& bi = state.balls[i];
-      if (!isInPlay(bi.state)) continue;
-      for (int j = 0; j < i; ++j) {
-        Ball& bj = state.balls[j];
-        if (!isInPlay(bj.state)) continue;
-        const Vec2 d = bi.pos - bj.pos;
-        if (kContact2 - normSquared(d) <= 0.0) continue;
-        overlapped = true;
-        bi.pos += d / norm(d) * kOverlapNudge;
-        const Vec2 back = bj.pos - bi.pos;
-        bj.pos += back / norm(back) * kOverlapNudge;
-      }
+    for (int k = 0; k < near_count; ++k) {
+      Ball& bi = state.balls[near_i[k]];
+      Ball& bj = state.balls[near_j[k]];
+      const Vec2 d = bi.pos - bj.pos;
+      if (kContact2 - normSquared(d) <= 0.0) continue;
+      overlapped = true;
+      bi.pos += d / norm(d) * kOverlapNudge;
+      const Vec2 back = bj.pos - bi.pos;
+      bj.pos += back / norm(back) * kOverlapNudge;
     }
     if (!overlapped) return true;
   }
@@ -115,6 +170,12 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
   const Ball& ball1 = state.balls[i];
   const Ball& ball2 = state.balls[j];
   if (!isInPlay(ball2.state)) return;
+  const Box& box1 = boxes_[i];
+  const Box& box2 = boxes_[j];
+  if (box1.x_max < box2.x_min || box2.x_max < box1.x_min || box1.y_max < box2.y_min ||
+      box2.y_max < box1.y_min) {
+    return;  // the two paths never come within 2R (+1e-5 m) before either ball's horizon
+  }
   Vec2 h1;
   double mu1 = 0.0;
   if (!frictionDirection(ball1, h1, mu1)) return;
@@ -132,22 +193,86 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
                             normSquared(b) + 2.0 * dot(a, c), 2.0 * dot(a, b), normSquared(a)};
   const bool separating = dot(ball1.pos - ball2.pos, ball1.vel - ball2.vel) > 0.0;
   const double min_root = separating ? kNearFutureEpsilon : 0.0;
-  // Beyond either ball's next state change the event is removed before it can fire.
-  double horizon = transitionTime(ball1);
-  const double t2 = transitionTime(ball2);
-  if (isMoving(ball2.state) && t2 < horizon) horizon = t2;
+  // A collision later than either ball's next own event never fires: that event removes it
+  // first (§6.2). The margin keeps exact ties with FastFiz's queue order.
+  const double horizon_abs = std::min(horizon_[i], horizon_[j]);
+  const double horizon = horizon_abs - now_ + kHorizonMargin * (1.0 + std::fabs(horizon_abs));
+  if (coeffs[4] == 0.0) return;  // GSL reports an error for a zero leading coefficient
+  if (horizon <= min_root) return;
   double root = 0.0;
-  if (!earliestRoot(coeffs, min_root, horizon, root)) return;
+  switch (scanForFirstRoot(coeffs, min_root, horizon, root)) {
+    case RootScan::kNoRoot:
+      return;
+    case RootScan::kSimpleRoot:
+      // Most predicted collisions never fire. Queue this one at the scan's root and let
+      // GSL fix the exact FastFiz time only when it reaches the front of the queue.
+      if (root > kLazyRootMinimum) {
+        LazyRoot& lazy = lazy_roots_[i][j];
+        for (int k = 0; k < 5; ++k) lazy.coeffs[k] = coeffs[k];
+        lazy.base = now_;
+        lazy.min_root = min_root;
+        push(now_ + root, EventType::kBallCollision, i, j, 0, false);
+        return;
+      }
+      break;
+    case RootScan::kUndecided:
+      break;
+  }
+  if (!earliestRootGsl(coeffs, min_root, root)) return;
   const bool same_pair = (i == b1 && j == b2) || (i == b2 && j == b1);
   if (same_pair && root < kNearFutureEpsilon) return;
   push(now_ + root, EventType::kBallCollision, i, j, 0);
 }
 
-void Simulator::predictBoundary(const TableState& state, int b) {
+namespace {
+
+// Widens [lo, hi] to hold p + v τ + a τ² for τ in [0, T].
+void extendOverPath(double& lo, double& hi, double p, double v, double a, double T) {
+  auto include = [&](double tau) {
+    const double x = p + v * tau + a * tau * tau;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  };
+  include(T);
+  if (a != 0.0) {
+    const double vertex = -v / (2.0 * a);
+    if (vertex > 0.0 && vertex < T) include(vertex);
+  }
+}
+
+}  // namespace
+
+void Simulator::updateBox(const Ball& ball, int b) {
+  // Covers the ball's analytic path (the motion model the quartic uses) from now to its
+  // horizon, grown by R plus a slack far above rounding and the 1e-11 m overlap nudges.
+  constexpr double kInf = 1e300;
+  constexpr double kSlack = 5e-6;  // m
+  Box& box = boxes_[b];
+  box = {ball.pos.x, ball.pos.x, ball.pos.y, ball.pos.y};
+  if (isMoving(ball.state)) {
+    Vec2 h;
+    double mu = 0.0;
+    const double span = horizon_[b] - now_;
+    if (!frictionDirection(ball, h, mu) || !(span < 1e3)) {
+      box = {-kInf, kInf, -kInf, kInf};
+      return;
+    }
+    const double T = span + kHorizonMargin * (2.0 + std::fabs(horizon_[b]));
+    const double k = 0.5 * mu * kGravity;
+    extendOverPath(box.x_min, box.x_max, ball.pos.x, ball.vel.x, -k * h.x, T);
+    extendOverPath(box.y_min, box.y_max, ball.pos.y, ball.vel.y, -k * h.y, T);
+  }
+  box.x_min -= R + kSlack;
+  box.x_max += R + kSlack;
+  box.y_min -= R + kSlack;
+  box.y_max += R + kSlack;
+}
+
+Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) const {
   const Ball& ball = state.balls[b];
   Vec2 h;
   double mu = 0.0;
-  if (!isMoving(ball.state) || !frictionDirection(ball, h, mu)) return;
+  if (!isMoving(ball.state) || !frictionDirection(ball, h, mu)) return {};
   const double k = 0.5 * mu * kGravity;
   const Vec2 p = ball.pos;
   const Vec2 v = ball.vel;
@@ -212,15 +337,27 @@ void Simulator::predictBoundary(const TableState& state, int b) {
   consider(k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W, false, pocket(Pocket::kSE));
   consider(k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L, false, pocket(Pocket::kNW));
   consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
-  if (best_type != EventType::kNoEvent) push(best_time, best_type, b, -1, best_where);
+  return {best_time, best_type, best_where};
 }
 
 void Simulator::predictAfter(const TableState& state, int b1, int b2) {
-  // Order matters for ties (§6.3): transitions, then pairs, then boundaries.
-  for (int b : {b1, b2}) {
+  // Queue order matters for ties (§6.3): transitions, then pairs, then boundaries. The
+  // boundary hits are computed first only so that the pair predictions know each ball's
+  // horizon (its next own event, which removes every pair event beyond it).
+  const int involved[2] = {b1, b2};
+  BoundaryHit hits[2];
+  for (int k = 0; k < 2; ++k) {
+    const int b = involved[k];
     if (b < 0) continue;
     const double tau = transitionTime(state.balls[b]);
-    if (tau >= 0.0) push(now_ + tau, EventType::kStateChange, b, -1, 0);
+    horizon_[b] = kNoHorizon;
+    if (tau >= 0.0) {
+      push(now_ + tau, EventType::kStateChange, b, -1, 0);
+      horizon_[b] = now_ + tau;
+    }
+    hits[k] = nextBoundary(state, b);
+    if (hits[k].type != EventType::kNoEvent) horizon_[b] = std::min(horizon_[b], hits[k].time);
+    updateBox(state.balls[b], b);
   }
   for (int i = 0; i < state.count; ++i) {
     const Ball& bi = state.balls[i];
@@ -233,8 +370,10 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
       predictPair(state, i, j, b1, b2);
     }
   }
-  for (int b : {b1, b2}) {
-    if (b >= 0) predictBoundary(state, b);
+  for (int k = 0; k < 2; ++k) {
+    if (hits[k].type != EventType::kNoEvent) {
+      push(hits[k].time, hits[k].type, involved[k], -1, hits[k].where);
+    }
   }
 }
 
@@ -259,6 +398,8 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
   queue_size_ = 0;
   next_seq_ = 0;
   now_ = 0.0;
+  horizon_.fill(kNoHorizon);
+  for (int k = 0; k < state.count; ++k) updateBox(state.balls[k], k);
   push(0.0, EventType::kCueStrike, cue, -1, 0);
   for (int iteration = 0; queue_size_ > 0; ++iteration) {
     if (iteration >= kMaxLoopIterations - 1) {
@@ -271,13 +412,16 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
       return out;
     }
     const double dt = e.time - now_;
-    for (Ball& b : state) {
+    std::uint32_t moved = iteration == 0 ? ~0u : 0u;
+    for (int k = 0; k < state.count; ++k) {
+      Ball& b = state.balls[k];
+      if (isMoving(b.state)) moved |= 1u << k;
       if (isInPlay(b.state) && !advance(b, dt)) {
         out.error = ShotError::kZeroVector;
         return out;
       }
     }
-    if (!fixOverlap(state)) {
+    if (!fixOverlap(state, moved)) {
       out.error = ShotError::kPoolfizError;
       return out;
     }

@@ -51,23 +51,55 @@ class Simulator {
     std::int8_t i;        // vector index of ball1
     std::int8_t j;        // vector index of ball2 (collisions) or -1
     std::uint8_t where;   // Rail or Pocket value
+    bool exact;           // false: a collision time from the fast scan, not yet GSL's
+  };
+  // The quartic of a collision queued with an inexact time. At most one collision per
+  // ordered pair is queued at a time: its balls' events are removed before re-prediction.
+  struct LazyRoot {
+    double coeffs[5];
+    double base;      // s, the prediction time the root is added to
+    double min_root;  // s
   };
   // Per ball: one transition and the earliest boundary; per unordered pair: one collision.
   static constexpr int kQueueCapacity = 2 * kMaxBalls + kMaxBalls * (kMaxBalls - 1) / 2;
 
   ShotOutcome run(TableState& state, const ShotParams& shot, EventLog* log, bool stop_at_contact);
-  void push(double time, EventType type, int i, int j, std::uint8_t where);
+  void push(double time, EventType type, int i, int j, std::uint8_t where, bool exact = true);
   Pending popEarliest();
   void removeInvolving(int ball);
-  [[nodiscard]] bool fixOverlap(TableState& state) const;
+  // `moved`: bit k set if ball k may have moved since the last call.
+  [[nodiscard]] bool fixOverlap(TableState& state, std::uint32_t moved) const;
   void predictAfter(const TableState& state, int b1, int b2);
   void predictPair(const TableState& state, int i, int j, int b1, int b2);
-  void predictBoundary(const TableState& state, int b);
+  struct BoundaryHit {
+    double time = 0.0;  // s, absolute
+    EventType type = EventType::kNoEvent;
+    std::uint8_t where = 0;
+  };
+  BoundaryHit nextBoundary(const TableState& state, int b) const;
+  struct Box {
+    double x_min, x_max, y_min, y_max;  // m
+  };
+  void updateBox(const Ball& ball, int b);
+
+  static constexpr double kNoHorizon = 1e300;      // s: a ball with no own event queued
+  static constexpr double kHorizonMargin = 1e-9;   // s per s of shot time, and absolute
+  // A fast-scan root is within ~1e-15 relative of GSL's; 1e-7 s is far beyond that error and
+  // far below the spacing of real events. Roots this close to "now" go straight to GSL, so
+  // the 1e-8 s rules of §6.3/§6.4 are applied to GSL's value.
+  static constexpr double kLazyWindow = 1e-7;       // s
+  static constexpr double kLazyRootMinimum = 1e-6;  // s
 
   std::array<Pending, kQueueCapacity> queue_{};
   int queue_size_ = 0;
   std::uint32_t next_seq_ = 0;
   double now_ = 0.0;
+  // Per vector index: the absolute time of the ball's queued transition or boundary event,
+  // whichever is first. Used only to skip quartics whose roots could never fire.
+  std::array<double, kMaxBalls> horizon_{};
+  LazyRoot lazy_roots_[kMaxBalls][kMaxBalls]{};
+  // Per vector index: where the ball can be until its horizon (see updateBox).
+  std::array<Box, kMaxBalls> boxes_{};
 };
 
 // Convenience wrappers around a stack-allocated Simulator.
