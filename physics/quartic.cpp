@@ -83,6 +83,7 @@ void split(const Bernstein& p, Bernstein& left, Bernstein& right) {
 }  // namespace
 
 RootScan scanForFirstRoot(const double c[5], double t0, double t1, double& root) {
+  constexpr double kRoundingUnit = 2.220446049250313e-16;
   if (!(t1 > t0) || t0 < 0.0) return RootScan::kUndecided;
   // Margin: GSL's roots are exact for a polynomial perturbed by a small multiple of the
   // rounding unit times the coefficients; a 1e-10 relative margin (about 5e5 ulps) keeps any
@@ -144,6 +145,16 @@ RootScan scanForFirstRoot(const double c[5], double t0, double t1, double& root)
         const bool converged = std::fabs(next - t) <= 1e-15 * (1.0 + t);
         t = next;
         if (converged) break;
+      }
+      // GSL's value of a root is off by about (its backward error) / |f'|. Keep only roots
+      // where that is far below a nanosecond (1e3 ulps of the terms' size at the root); shallow
+      // hits, whose entry and exit roots nearly merge, go to GSL.
+      const double slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * 4.0 * c[4]));
+      const double size_at_root =
+          std::fabs(c[0]) +
+          t * (std::fabs(c[1]) + t * (std::fabs(c[2]) + t * (std::fabs(c[3]) + t * std::fabs(c[4]))));
+      if (!(std::fabs(slope) * kMaxRootError > 1e3 * kRoundingUnit * size_at_root)) {
+        return RootScan::kUndecided;
       }
       root = t;
       return RootScan::kSimpleRoot;

@@ -9,11 +9,14 @@ namespace ghostball::physics {
 // like GSL, when c[4] == 0 or the solver fails.
 bool earliestRootGsl(const double c[5], double min_root, double& root);
 
+// A kSimpleRoot is trusted to be within this of GSL's value of the same root.
+inline constexpr double kMaxRootError = 1e-9;  // s
+
 // What a scan of the contact quartic on [t0, t1] proved (t0 >= 0).
 enum class RootScan {
   kNoRoot,      // f > 0 on the whole interval, by a margin no GSL rounding can cross
-  kSimpleRoot,  // the first root in the interval is simple and isolated; `root` holds it to
-                // about 1e-15 relative (GSL's own value may differ in the last bits)
+  kSimpleRoot,  // the first root in the interval is simple, isolated and well conditioned:
+                // `root` is within kMaxRootError of GSL's value
   kUndecided,   // f starts near zero, or a graze / near-double root: only GSL can decide
 };
 

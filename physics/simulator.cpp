@@ -3,6 +3,7 @@
 #include <gsl/gsl_poly.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "physics/collisions.h"
@@ -93,6 +94,7 @@ Simulator::Pending Simulator::popEarliest() {
         queue_[best] = queue_[--queue_size_];  // GSL sees no root after all: no event
         continue;
       }
+      assert(std::fabs(lazy.base + root - e.time) <= kMaxRootError);
       e.time = lazy.base + root;
       e.exact = true;
       continue;
@@ -116,7 +118,7 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
-  bool any = false;
+  bool any = exhaustive_;
   for (int i = 0; i < state.count && !any; ++i) {
     const Ball& bi = state.balls[i];
     if (!isInPlay(bi.state)) continue;
@@ -142,7 +144,7 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
     if (!isInPlay(state.balls[i].state)) continue;
     for (int j = 0; j < i; ++j) {
       if (!isInPlay(state.balls[j].state)) continue;
-      if (normSquared(state.balls[i].pos - state.balls[j].pos) < kNear2) {
+      if (exhaustive_ || normSquared(state.balls[i].pos - state.balls[j].pos) < kNear2) {
         near_i[near_count] = static_cast<std::int8_t>(i);
         near_j[near_count] = static_cast<std::int8_t>(j);
         ++near_count;
@@ -172,8 +174,8 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
   if (!isInPlay(ball2.state)) return;
   const Box& box1 = boxes_[i];
   const Box& box2 = boxes_[j];
-  if (box1.x_max < box2.x_min || box2.x_max < box1.x_min || box1.y_max < box2.y_min ||
-      box2.y_max < box1.y_min) {
+  if (!exhaustive_ && (box1.x_max < box2.x_min || box2.x_max < box1.x_min ||
+                      box1.y_max < box2.y_min || box2.y_max < box1.y_min)) {
     return;  // the two paths never come within 2R (+1e-5 m) before either ball's horizon
   }
   Vec2 h1;
@@ -198,8 +200,15 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
   const double horizon_abs = std::min(horizon_[i], horizon_[j]);
   const double horizon = horizon_abs - now_ + kHorizonMargin * (1.0 + std::fabs(horizon_abs));
   if (coeffs[4] == 0.0) return;  // GSL reports an error for a zero leading coefficient
-  if (horizon <= min_root) return;
   double root = 0.0;
+  if (exhaustive_) {
+    if (!earliestRootGsl(coeffs, min_root, root)) return;
+    const bool same = (i == b1 && j == b2) || (i == b2 && j == b1);
+    if (same && root < kNearFutureEpsilon) return;
+    push(now_ + root, EventType::kBallCollision, i, j, 0);
+    return;
+  }
+  if (horizon <= min_root) return;
   switch (scanForFirstRoot(coeffs, min_root, horizon, root)) {
     case RootScan::kNoRoot:
       return;

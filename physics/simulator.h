@@ -34,6 +34,11 @@ struct ShotOutcome {
 
 class Simulator {
  public:
+  Simulator() = default;
+  // exhaustive: predict every pair as FastFiz does (GSL for each, no horizon, no path boxes,
+  // no lazy roots). Slow; it exists so tests can show the fast path changes no bit.
+  explicit Simulator(bool exhaustive) : exhaustive_(exhaustive) {}
+
   // Simulates `shot` on `state` in place (no noise). On error the state is left as FastFiz
   // leaves it (possibly partly simulated): callers that must roll back keep a copy.
   // Appends every handled event to `log` when it is given.
@@ -100,6 +105,7 @@ class Simulator {
   LazyRoot lazy_roots_[kMaxBalls][kMaxBalls]{};
   // Per vector index: where the ball can be until its horizon (see updateBox).
   std::array<Box, kMaxBalls> boxes_{};
+  bool exhaustive_ = false;
 };
 
 // Convenience wrappers around a stack-allocated Simulator.
