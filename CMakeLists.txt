@@ -30,6 +30,7 @@ endif()
 set(GHOSTBALL_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(physics)
+add_subdirectory(rules)
 add_subdirectory(protocol)
 add_subdirectory(agent)
 add_subdirectory(server-sim)

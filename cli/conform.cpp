@@ -294,11 +294,8 @@ ConformReport conformFile(const std::string& path) {
   }
   const std::string format = fixture.value("format", "");
   if (format.rfind("fastfiz-physics-fixtures/", 0) == 0) return conformPhysics(fixture);
-  if (format.rfind("fastfiz-rules-fixtures/", 0) == 0 ||
-      format.rfind("fastfiz-codec-fixtures/", 0) == 0) {
-    throw std::runtime_error(path + ": " + format +
-                             " needs the rules and codecs, which are not implemented yet");
-  }
+  if (format.rfind("fastfiz-rules-fixtures/", 0) == 0) return conformRules(fixture);
+  if (format.rfind("fastfiz-codec-fixtures/", 0) == 0) return conformCodec(fixture);
   throw std::runtime_error(path + ": unknown fixture format '" + format + "'");
 }
 

@@ -31,7 +31,7 @@ struct CategoryReport {
 };
 
 struct ConformReport {
-  std::string kind;  // "physics"
+  std::string kind;  // "physics", "rules" or "codec"
   std::map<std::string, CategoryReport> categories;
   std::vector<std::string> mismatches;  // one line per failed check, in case order
   int matched = 0;
@@ -39,7 +39,9 @@ struct ConformReport {
 };
 
 // Throws std::runtime_error for a file that is not in a known fixture schema.
-ConformReport conformPhysics(const nlohmann::json& fixture);
+ConformReport conformPhysics(const nlohmann::json& fixture);  // conform.cpp
+ConformReport conformRules(const nlohmann::json& fixture);    // conform_rules.cpp
+ConformReport conformCodec(const nlohmann::json& fixture);    // conform_codec.cpp
 ConformReport conformFile(const std::string& path);
 
 // Per-category table, the first `max_mismatches` mismatches, and the last line
