@@ -368,15 +368,25 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
     if (hits[k].type != EventType::kNoEvent) horizon_[b] = std::min(horizon_[b], hits[k].time);
     updateBox(state.balls[b], b);
   }
-  for (int i = 0; i < state.count; ++i) {
+  // FastFiz's order: every moving i in vector order, then every j in vector order, where i
+  // or j is involved. For an uninvolved i only j = b1, b2 qualify, taken in vector order.
+  const int low = b2 < 0 ? b1 : std::min(b1, b2);
+  const int high = b2 < 0 ? -1 : std::max(b1, b2);
+  auto pair = [&](int i, int j) {
     const Ball& bi = state.balls[i];
-    if (!isMoving(bi.state)) continue;
-    const bool i_involved = i == b1 || i == b2;
-    for (int j = 0; j < state.count; ++j) {
-      if (j == i || (!i_involved && j != b1 && j != b2)) continue;
-      const Ball& bj = state.balls[j];
-      if (isMoving(bj.state) && bj.id < bi.id) continue;  // each moving pair once, lower id first
-      predictPair(state, i, j, b1, b2);
+    const Ball& bj = state.balls[j];
+    if (isMoving(bj.state) && bj.id < bi.id) return;  // each moving pair once, lower id first
+    predictPair(state, i, j, b1, b2);
+  };
+  for (int i = 0; i < state.count; ++i) {
+    if (!isMoving(state.balls[i].state)) continue;
+    if (i == b1 || i == b2) {
+      for (int j = 0; j < state.count; ++j) {
+        if (j != i) pair(i, j);
+      }
+    } else {
+      pair(i, low);
+      if (high >= 0) pair(i, high);
     }
   }
   for (int k = 0; k < 2; ++k) {
