@@ -1,5 +1,7 @@
 #include "physics/collisions.h"
 
+#include <gsl/gsl_sf_trig.h>
+
 #include <cmath>
 
 #include "physics/constants.h"
@@ -28,12 +30,15 @@ void settleIfAtRest(Ball& b) {
 
 void resolveBallCollision(Ball& ball1, Ball& ball2) {
   constexpr double R = kBallRadius;
-  // The line of centres, as FastFiz derives it: degrees in [0, 360), then back to radians.
+  // The line of centres, as FastFiz derives it: atan2 wrapped to [0, 2π) in radians, then to
+  // degrees and back to radians for the rotation, with GSL's sine and cosine (as in the cue
+  // strike). Each step rounds, and the tangential velocity left after a near-straight hit is
+  // a cancellation that exposes the last bits of the angle, so the steps are kept as they are.
   const Vec2 d = ball2.pos - ball1.pos;
-  double angle_deg = radiansToDegrees(std::atan2(d.y, d.x));
-  if (angle_deg < 0.0) angle_deg += 360.0;
-  const double angle = degreesToRadians(angle_deg);
-  const Rotation rot{std::cos(angle), std::sin(angle)};
+  double angle_rad = std::atan2(d.y, d.x);
+  if (angle_rad < 0.0) angle_rad += 2.0 * kPi;
+  const double angle = degreesToRadians(radiansToDegrees(angle_rad));
+  const Rotation rot{gsl_sf_cos(angle), gsl_sf_sin(angle)};
 
   const Vec2 v1 = rot.to(ball1.vel);
   const Vec2 v2 = rot.to(ball2.vel);

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -55,12 +56,23 @@ struct ShotSummary {
   // Largest ball1 y among the events after the strike up to and including the first ball
   // collision (FastFiz's behind-the-line test, spec §10.4); -1 if there were none.
   double max_ball1_y_to_first_contact = -1.0;
+  // Smallest ball1 y over the same events (the BCA head-string test: did the cue ball cross
+  // y = 1.677 towards the foot before its first contact); +inf if there were none.
+  double min_ball1_y_to_first_contact = std::numeric_limits<double>::infinity();
+  int object_rail_contacts = 0;  // RAIL_COLLISION events of object balls (9-ball break)
+  std::uint16_t rail_balls = 0;  // bit k: ball id k hit a cushion at least once (BCA break)
   int num_events = 0;     // including the CUE_STRIKE
   double duration = 0.0;  // s, time of the last event
 
   // FastFiz's getFirstBallHit: ball2 of the first ball collision, or UNKNOWN_ID.
   BallId firstBallHit() const { return first_collision_ball2; }
   bool wasPocketed(BallId id) const;
+  // Number of distinct object balls (ids 1..15) that touched a cushion.
+  int objectBallsOnRails() const;
+
+  // Folds one handled event (the CUE_STRIKE included) into the summary, as the simulator
+  // does after each event. Also lets callers summarise an event list from elsewhere.
+  void add(const Event& e);
 };
 
 }  // namespace ghostball::physics

@@ -20,6 +20,14 @@ double decaySpin(double wz, double amount) {
   return -wz > amount ? wz + amount : 0.0;
 }
 
+// §4: FastFiz advances a moving ball in the frame where v points along +x and rotates the
+// result back. The rotation uses cos = vx/|v| and sin = vy/|v|. Reproducing the frame (and the
+// order of the products inside it) keeps every event time bit-identical to FastFiz's.
+struct Frame {
+  double c, s;
+  Vec2 to(Vec2 v) const { return {v.x * c + v.y * s, -v.x * s + v.y * c}; }
+  Vec2 from(Vec2 v) const { return {v.x * c - v.y * s, v.x * s + v.y * c}; }
+};
 
 }  // namespace
 
@@ -45,30 +53,50 @@ void classify(Ball& b) {
 bool advance(Ball& b, double dt) {
   switch (b.state) {
     case BallState::kSliding: {
-      // FastFiz works in the frame of v, which fails for v = 0.
-      const Vec2 u = slipVelocity(b);
+      const double speed0 = norm(b.vel);
+      if (speed0 == 0.0) return false;  // FastFiz cannot normalise v for its frame
+      const Frame f{b.vel.x / speed0, b.vel.y / speed0};
+      const Vec2 v = f.to(b.vel);
+      const Vec2 w = f.to(Vec2{b.spin.x, b.spin.y});
+      const Vec2 u{v.x - kBallRadius * w.y, v.y + kBallRadius * w.x};
       const double u_norm = norm(u);
-      if (normSquared(b.vel) == 0.0 || u_norm == 0.0) return false;
-      const Vec2 u_hat = u / u_norm;
+      if (u_norm == 0.0) return false;
+      const Vec2 h{u.x / u_norm, u.y / u_norm};
       const double decel = kMuSliding * kGravity;  // m/s²
-      b.pos += b.vel * dt - u_hat * (0.5 * decel * dt * dt);
-      b.vel -= u_hat * (decel * dt);
-      const double spin_change = 5.0 * decel / (2.0 * kBallRadius) * dt;
-      b.spin.x -= spin_change * u_hat.y;
-      b.spin.y += spin_change * u_hat.x;
+      // The displacement takes v in the frame as exactly (v'x, 0): the rounding residue in
+      // v'y is left out of the position (matching FastFiz's cushion times bit for bit) but is
+      // kept in the velocity update.
+      const Vec2 disp{v.x * dt - 0.5 * kMuSliding * kGravity * dt * dt * h.x,
+                      -(0.5 * kMuSliding * kGravity * dt * dt * h.y)};
+      const Vec2 v_new{v.x - decel * dt * h.x, v.y - decel * dt * h.y};
+      const Vec2 w_new{w.x - 5.0 * kMuSliding * kGravity / (2.0 * kBallRadius) * dt * h.y,
+                       w.y + 5.0 * kMuSliding * kGravity / (2.0 * kBallRadius) * dt * h.x};
+      b.pos += f.from(disp);
+      b.vel = f.from(v_new);
+      const Vec2 w_back = f.from(w_new);
+      b.spin.x = w_back.x;
+      b.spin.y = w_back.y;
       b.spin.z = decaySpin(b.spin.z, kSlidingSpinDecayFactor * kSpinDecayRate * dt);
       break;
     }
     case BallState::kRolling: {
       const double speed0 = norm(b.vel);
       if (speed0 == 0.0) return false;
-      const Vec2 v_hat = b.vel / speed0;
+      const Frame f{b.vel.x / speed0, b.vel.y / speed0};
+      const Vec2 v = f.to(b.vel);
+      const Vec2 w = f.to(Vec2{b.spin.x, b.spin.y});
+      const double speed = norm(v);
+      const Vec2 h{v.x / speed, v.y / speed};
       const double decel = kMuRolling * kGravity;
-      b.pos += b.vel * dt - v_hat * (0.5 * decel * dt * dt);
-      b.vel -= v_hat * (decel * dt);
-      const double scale = norm(b.vel) / speed0;
-      b.spin.x *= scale;
-      b.spin.y *= scale;
+      const Vec2 disp{v.x * dt - 0.5 * kMuRolling * kGravity * dt * dt * h.x,
+                      v.y * dt - 0.5 * kMuRolling * kGravity * dt * dt * h.y};
+      const Vec2 v_new{v.x - decel * dt * h.x, v.y - decel * dt * h.y};
+      const double scale = norm(v_new) / speed;
+      b.pos += f.from(disp);
+      b.vel = f.from(v_new);
+      const Vec2 w_back = f.from(Vec2{w.x * scale, w.y * scale});
+      b.spin.x = w_back.x;
+      b.spin.y = w_back.y;
       b.spin.z = decaySpin(b.spin.z, kSpinDecayRate * dt);
       break;
     }

@@ -23,36 +23,6 @@ struct Failure {
   ShotError error;
 };
 
-void recordEvent(ShotSummary& summary, const Event& e) {
-  ++summary.num_events;
-  summary.duration = e.time;
-  const bool before_contact = summary.first_collision_ball2 == kUnknownBall;
-  if (e.type != EventType::kCueStrike && before_contact &&
-      e.ball1_after.pos.y > summary.max_ball1_y_to_first_contact) {
-    summary.max_ball1_y_to_first_contact = e.ball1_after.pos.y;
-  }
-  switch (e.type) {
-    case EventType::kBallCollision:
-      if (before_contact) {
-        summary.first_collision_ball1 = e.ball1;
-        summary.first_collision_ball2 = e.ball2;
-      }
-      break;
-    case EventType::kRailCollision:
-      ++summary.rail_contacts;
-      if (!before_contact) ++summary.rail_contacts_after_first_contact;
-      break;
-    case EventType::kPocketed:
-      if (summary.num_pocketed < static_cast<int>(summary.pocketed.size())) {
-        summary.pocketed[summary.num_pocketed++] = {e.ball1, e.pocket};
-      }
-      if (e.ball1 == kCueBall) summary.scratch = true;
-      break;
-    default:
-      break;
-  }
-}
-
 }  // namespace
 
 std::string_view shotErrorName(ShotError e) {
@@ -181,18 +151,21 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
   Vec2 h1;
   double mu1 = 0.0;
   if (!frictionDirection(ball1, h1, mu1)) return;
-  Vec2 accel2;  // μ2·ĥ2
+  // Bit-exact with FastFiz (checked against the fixture times): each ball's term of A is
+  // (½ g μ)·ĥ, and the t² coefficient is summed per component, x first, left to right.
+  Vec2 accel2;  // ½ g μ2·ĥ2
   if (isMoving(ball2.state)) {
     Vec2 h2;
     double mu2 = 0.0;
     if (!frictionDirection(ball2, h2, mu2)) return;
-    accel2 = h2 * mu2;
+    accel2 = h2 * (0.5 * kGravity * mu2);
   }
   const Vec2 c = ball2.pos - ball1.pos;
   const Vec2 b = ball2.vel - ball1.vel;
-  const Vec2 a = (h1 * mu1 - accel2) * (0.5 * kGravity);
-  const double coeffs[5] = {normSquared(c) - 4.0 * R * R, 2.0 * dot(b, c),
-                            normSquared(b) + 2.0 * dot(a, c), 2.0 * dot(a, b), normSquared(a)};
+  const Vec2 a = h1 * (0.5 * kGravity * mu1) - accel2;
+  const double coeffs[5] = {c.x * c.x + c.y * c.y - 4.0 * R * R, 2.0 * dot(b, c),
+                            b.x * b.x + 2.0 * a.x * c.x + b.y * b.y + 2.0 * a.y * c.y,
+                            2.0 * dot(a, b), normSquared(a)};
   const bool separating = dot(ball1.pos - ball2.pos, ball1.vel - ball2.vel) > 0.0;
   const double min_root = separating ? kNearFutureEpsilon : 0.0;
   // A collision later than either ball's next own event never fires: that event removes it
@@ -484,7 +457,7 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
 
     ev.ball1_after = ball1;
     if (e.j >= 0) ev.ball2_after = state.balls[e.j];
-    recordEvent(out.summary, ev);
+    out.summary.add(ev);
     if (log) log->push_back(ev);
   }
   return out;
