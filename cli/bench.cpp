@@ -21,7 +21,9 @@ namespace {
 
 using namespace ghostball::physics;
 
-double uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * rng.uniform(); }
+double uniform(Rng& rng, double lo, double hi) {
+  return lo + (hi - lo) * rng.uniform();
+}
 
 // FNV-1a over the bytes of the final positions and states.
 struct Hasher {
@@ -136,16 +138,17 @@ void printBench(std::ostream& os, const std::vector<BenchResult>& results) {
   os << std::left << std::setw(10) << "workload" << std::right << std::setw(7) << "shots"
      << std::setw(12) << "shots/s" << std::setw(10) << "us/shot" << std::setw(12) << "events/s"
      << std::setw(13) << "events/shot" << std::setw(10) << "us/event" << std::setw(20)
-     << "signature" << "\n";
+     << "signature"
+     << "\n";
   for (const BenchResult& r : results) {
     const double per_shot = r.seconds / r.shots;
     os << std::left << std::setw(10) << r.name << std::right << std::setw(7) << r.shots
        << std::fixed << std::setprecision(0) << std::setw(12) << r.shots / r.seconds
        << std::setprecision(2) << std::setw(10) << per_shot * 1e6 << std::setprecision(0)
-       << std::setw(12) << static_cast<double>(r.events) / r.seconds << std::setprecision(1) << std::setw(13)
-       << static_cast<double>(r.events) / r.shots << std::setprecision(3) << std::setw(10)
-       << r.seconds / static_cast<double>(r.events) * 1e6 << std::setw(20) << std::hex
-       << r.signature << std::dec << "\n";
+       << std::setw(12) << static_cast<double>(r.events) / r.seconds << std::setprecision(1)
+       << std::setw(13) << static_cast<double>(r.events) / r.shots << std::setprecision(3)
+       << std::setw(10) << r.seconds / static_cast<double>(r.events) * 1e6 << std::setw(20)
+       << std::hex << r.signature << std::dec << "\n";
   }
   os << "signature " << std::hex << combineSignatures(results) << std::dec << "\n";
 }

@@ -17,7 +17,7 @@ namespace {
 using nlohmann::json;
 using physics::EventType;
 
-constexpr double kTimeTolerance = 1e-9;         // s
+constexpr double kTimeTolerance = 1e-9;          // s
 constexpr double kEventDataRelTolerance = 1e-6;  // relative, on 12-digit rounded data
 constexpr double kEventDataAbsFloor = 1e-9;
 
@@ -45,7 +45,9 @@ std::string where(const json& e) {
   return "";
 }
 
-int ballOrMinus(const json& v) { return v.is_null() ? -1 : v.get<int>(); }
+int ballOrMinus(const json& v) {
+  return v.is_null() ? -1 : v.get<int>();
+}
 
 // Identity of an event without its data: "BALL_COLLISION 0-1", "RAIL_COLLISION 3 S_RAIL".
 std::string label(const json& e) {
@@ -253,8 +255,8 @@ ConformReport conformPhysics(const json& fixture) {
                 w.at("state").get<std::string>();
           break;
         }
-        const double dist = std::hypot(g.pos.x - w.at("x").get<double>(),
-                                       g.pos.y - w.at("y").get<double>());
+        const double dist =
+            std::hypot(g.pos.x - w.at("x").get<double>(), g.pos.y - w.at("y").get<double>());
         if (dist > tol) {
           final_ok = false;
           why = "ball " + std::to_string(g.id) + " position off by " + fmt(dist) + " m (tol " +
@@ -306,12 +308,12 @@ void printReport(std::ostream& os, const ConformReport& r, int max_mismatches) {
   };
   os << std::left << std::setw(14) << "category" << std::setw(11) << "cases" << std::setw(11)
      << "outcome" << std::setw(11) << "final" << std::setw(11) << "events" << std::setw(13)
-     << "events_loose" << std::setw(11) << "sensitive" << "\n";
+     << "events_loose" << std::setw(11) << "sensitive"
+     << "\n";
   for (const auto& [name, c] : r.categories) {
-    os << std::setw(14) << name << std::setw(11) << cell(c.full) << std::setw(11)
-       << cell(c.outcome) << std::setw(11) << cell(c.final_state) << std::setw(11)
-       << cell(c.events) << std::setw(13) << cell(c.events_loose) << std::setw(11)
-       << cell(c.sensitive) << "\n";
+    os << std::setw(14) << name << std::setw(11) << cell(c.full) << std::setw(11) << cell(c.outcome)
+       << std::setw(11) << cell(c.final_state) << std::setw(11) << cell(c.events) << std::setw(13)
+       << cell(c.events_loose) << std::setw(11) << cell(c.sensitive) << "\n";
   }
   const int shown = std::min<int>(max_mismatches, static_cast<int>(r.mismatches.size()));
   if (shown > 0) os << "first " << shown << " of " << r.mismatches.size() << " mismatches:\n";

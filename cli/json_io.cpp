@@ -111,8 +111,8 @@ json eventToJson(const physics::Event& e) {
 json summaryToJson(const physics::ShotSummary& s) {
   json pocketed = json::array();
   for (int k = 0; k < s.num_pocketed; ++k) {
-    pocketed.push_back({{"ball", s.pocketed[k].ball},
-                        {"pocket", physics::pocketName(s.pocketed[k].pocket)}});
+    pocketed.push_back(
+        {{"ball", s.pocketed[k].ball}, {"pocket", physics::pocketName(s.pocketed[k].pocket)}});
   }
   json first = s.firstBallHit() == physics::kUnknownBall ? json(nullptr) : json(s.firstBallHit());
   return {{"pocketed", pocketed},

@@ -65,8 +65,9 @@ int runDemo(std::uint64_t seed) {
     return 1;
   }
   for (const physics::Event& e : log) printEvent(std::cout, e);
-  std::cout << "\n" << out.summary.num_events << " events, " << std::setprecision(3)
-            << out.summary.duration << " s; pocketed:";
+  std::cout << "\n"
+            << out.summary.num_events << " events, " << std::setprecision(3) << out.summary.duration
+            << " s; pocketed:";
   for (int k = 0; k < out.summary.num_pocketed; ++k) {
     std::cout << " " << out.summary.pocketed[k].ball << " ("
               << physics::pocketName(out.summary.pocketed[k].pocket) << ")";
@@ -87,7 +88,8 @@ int runSim(const std::string& path, bool with_events) {
   const physics::ShotOutcome out = sim.simulate(table, shot, with_events ? &log : nullptr);
   nlohmann::json j;
   j["outcome"] = out.ok() ? "ok" : "error";
-  j["error"] = out.ok() ? nlohmann::json(nullptr) : nlohmann::json(physics::shotErrorName(out.error));
+  j["error"] =
+      out.ok() ? nlohmann::json(nullptr) : nlohmann::json(physics::shotErrorName(out.error));
   j["precondition"] = {{"bits", out.precondition_bits},
                        {"flags", physics::preconditionBitNames(out.precondition_bits)}};
   j["output"] = cli::tableStateToJson(table);

@@ -6,8 +6,8 @@ namespace ghostball::physics {
 namespace {
 
 constexpr std::array<std::string_view, 14> kStateNames = {
-    "NOTINPLAY",   "STATIONARY", "SPINNING",    "SLIDING",          "ROLLING",
-    "POCKETED_SW", "POCKETED_W", "POCKETED_NW", "POCKETED_NE",      "POCKETED_E",
+    "NOTINPLAY",   "STATIONARY",       "SPINNING",         "SLIDING",      "ROLLING",
+    "POCKETED_SW", "POCKETED_W",       "POCKETED_NW",      "POCKETED_NE",  "POCKETED_E",
     "POCKETED_SE", "SLIDING_SPINNING", "ROLLING_SPINNING", "UNKNOWN_STATE"};
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 struct Rotation {
   double c, s;
-  Vec2 to(Vec2 v) const { return {v.x * c + v.y * s, -v.x * s + v.y * c}; }    // by −angle
+  Vec2 to(Vec2 v) const { return {v.x * c + v.y * s, -v.x * s + v.y * c}; }   // by −angle
   Vec2 from(Vec2 v) const { return {v.x * c - v.y * s, v.x * s + v.y * c}; }  // by +angle
   Vec3 to(Vec3 w) const { return {w.x * c + w.y * s, -w.x * s + w.y * c, w.z}; }
   Vec3 from(Vec3 w) const { return {w.x * c - w.y * s, w.x * s + w.y * c, w.z}; }

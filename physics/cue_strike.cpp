@@ -20,8 +20,8 @@ void applyCueStrike(Ball& cue, const ShotParams& shot) {
   const double cos_t = gsl_sf_cos(theta);
   const double sin_t = gsl_sf_sin(theta);
 
-  const double offset_term = a * a + b * b * cos_t * cos_t + c * c * sin_t * sin_t -
-                             2.0 * b * c * cos_t * sin_t;
+  const double offset_term =
+      a * a + b * b * cos_t * cos_t + c * c * sin_t * sin_t - 2.0 * b * c * cos_t * sin_t;
   const double force =
       2.0 * kBallMass * shot.v /
       (1.0 + kBallMass / kCueMass + kCueStrikeFudge * (5.0 / (2.0 * R * R)) * offset_term);

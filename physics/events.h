@@ -30,11 +30,11 @@ struct Event {
   double time = 0.0;  // s since the strike
   EventType type = EventType::kNoEvent;
   BallId ball1 = kUnknownBall;
-  BallId ball2 = kUnknownBall;  // set for kBallCollision only
-  Rail rail = Rail::kUnknown;   // set for kRailCollision only
+  BallId ball2 = kUnknownBall;       // set for kBallCollision only
+  Rail rail = Rail::kUnknown;        // set for kRailCollision only
   Pocket pocket = Pocket::kUnknown;  // set for kPocketed only
-  Ball ball1_after;  // ball1 just after the event was applied
-  Ball ball2_after;  // ball2 likewise (collisions only)
+  Ball ball1_after;                  // ball1 just after the event was applied
+  Ball ball2_after;                  // ball2 likewise (collisions only)
 };
 
 using EventLog = std::vector<Event>;
@@ -50,7 +50,7 @@ struct ShotSummary {
   int num_pocketed = 0;
   BallId first_collision_ball1 = kUnknownBall;  // first BALL_COLLISION's balls, or unknown
   BallId first_collision_ball2 = kUnknownBall;
-  int rail_contacts = 0;                     // every RAIL_COLLISION, any ball
+  int rail_contacts = 0;                      // every RAIL_COLLISION, any ball
   int rail_contacts_after_first_contact = 0;  // any ball, after the first ball collision
   bool scratch = false;                       // cue ball pocketed
   // Largest ball1 y among the events after the strike up to and including the first ball
@@ -61,8 +61,8 @@ struct ShotSummary {
   double min_ball1_y_to_first_contact = std::numeric_limits<double>::infinity();
   int object_rail_contacts = 0;  // RAIL_COLLISION events of object balls (9-ball break)
   std::uint16_t rail_balls = 0;  // bit k: ball id k hit a cushion at least once (BCA break)
-  int num_events = 0;     // including the CUE_STRIKE
-  double duration = 0.0;  // s, time of the last event
+  int num_events = 0;            // including the CUE_STRIKE
+  double duration = 0.0;         // s, time of the last event
 
   // FastFiz's getFirstBallHit: ball2 of the first ball collision, or UNKNOWN_ID.
   BallId firstBallHit() const { return first_collision_ball2; }

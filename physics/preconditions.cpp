@@ -11,8 +11,12 @@ struct Point3 {
   double x, y, z;
 };
 
-Point3 operator-(Point3 p, Point3 q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
-double dot3(Point3 p, Point3 q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
+Point3 operator-(Point3 p, Point3 q) {
+  return {p.x - q.x, p.y - q.y, p.z - q.z};
+}
+double dot3(Point3 p, Point3 q) {
+  return p.x * q.x + p.y * q.y + p.z * q.z;
+}
 
 // The cue is a zero-thickness segment from the tip p1 to the butt p2 (§8).
 bool cueHitsBall(Point3 p1, Point3 l, Point3 ball_centre) {
@@ -107,8 +111,8 @@ std::uint32_t checkBallPlacement(const TableState& state) {
 }
 
 std::string preconditionBitNames(std::uint32_t bits) {
-  static constexpr const char* kNames[] = {"BAD_A_VAL",  "BAD_B_VAL",  "BAD_THETA_VAL",
-                                           "BAD_PHI_VAL", "BAD_V_VAL", "BAD_X_VAL",
+  static constexpr const char* kNames[] = {"BAD_A_VAL",   "BAD_B_VAL",           "BAD_THETA_VAL",
+                                           "BAD_PHI_VAL", "BAD_V_VAL",           "BAD_X_VAL",
                                            "BAD_Y_VAL",   "CUE_STICK_COLLISION", "BALL_OVERLAP"};
   std::string out;
   for (int i = 0; i < 9; ++i) {

@@ -152,7 +152,8 @@ RootScan scanForFirstRoot(const double c[5], double t0, double t1, double& root)
       const double slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * 4.0 * c[4]));
       const double size_at_root =
           std::fabs(c[0]) +
-          t * (std::fabs(c[1]) + t * (std::fabs(c[2]) + t * (std::fabs(c[3]) + t * std::fabs(c[4]))));
+          t * (std::fabs(c[1]) +
+               t * (std::fabs(c[2]) + t * (std::fabs(c[3]) + t * std::fabs(c[4]))));
       if (!(std::fabs(slope) * kMaxRootError > 1e3 * kRoundingUnit * size_at_root)) {
         return RootScan::kUndecided;
       }

@@ -12,7 +12,9 @@ Rng::Rng(std::uint64_t seed) : rng_(gsl_rng_alloc(gsl_rng_mt19937)) {
   gsl_rng_set(rng_, static_cast<unsigned long>(seed));
 }
 
-Rng::~Rng() { gsl_rng_free(rng_); }
+Rng::~Rng() {
+  gsl_rng_free(rng_);
+}
 
 Rng::Rng(const Rng& other) : rng_(gsl_rng_clone(other.rng_)) {
   if (!rng_) throw std::bad_alloc();
@@ -23,10 +25,16 @@ Rng& Rng::operator=(const Rng& other) {
   return *this;
 }
 
-void Rng::seed(std::uint64_t seed) { gsl_rng_set(rng_, static_cast<unsigned long>(seed)); }
+void Rng::seed(std::uint64_t seed) {
+  gsl_rng_set(rng_, static_cast<unsigned long>(seed));
+}
 
-double Rng::gaussian(double sigma) { return gsl_ran_gaussian(rng_, sigma); }
+double Rng::gaussian(double sigma) {
+  return gsl_ran_gaussian(rng_, sigma);
+}
 
-double Rng::uniform() { return gsl_rng_uniform(rng_); }
+double Rng::uniform() {
+  return gsl_rng_uniform(rng_);
+}
 
 }  // namespace ghostball::physics

@@ -27,17 +27,22 @@ struct Failure {
 
 std::string_view shotErrorName(ShotError e) {
   switch (e) {
-    case ShotError::kNone: return "OK";
-    case ShotError::kInvalidCueParams: return "INVALID_CUE_PARAMS";
-    case ShotError::kPoolfizError: return "POOLFIZ_ERROR";
-    case ShotError::kZeroVector: return "ZERO_VECTOR";
+    case ShotError::kNone:
+      return "OK";
+    case ShotError::kInvalidCueParams:
+      return "INVALID_CUE_PARAMS";
+    case ShotError::kPoolfizError:
+      return "POOLFIZ_ERROR";
+    case ShotError::kZeroVector:
+      return "ZERO_VECTOR";
   }
   return "UNKNOWN_ERROR";
 }
 
 void Simulator::push(double time, EventType type, int i, int j, std::uint8_t where, bool exact) {
-  queue_[queue_size_++] = {time, next_seq_++, type, static_cast<std::int8_t>(i),
-                           static_cast<std::int8_t>(j), where, exact};
+  queue_[queue_size_++] = {
+      time,  next_seq_++, type, static_cast<std::int8_t>(i), static_cast<std::int8_t>(j),
+      where, exact};
 }
 
 Simulator::Pending Simulator::popEarliest() {
@@ -145,7 +150,7 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
   const Box& box1 = boxes_[i];
   const Box& box2 = boxes_[j];
   if (!exhaustive_ && (box1.x_max < box2.x_min || box2.x_max < box1.x_min ||
-                      box1.y_max < box2.y_min || box2.y_max < box1.y_min)) {
+                       box1.y_max < box2.y_min || box2.y_max < box1.y_min)) {
     return;  // the two paths never come within 2R (+1e-5 m) before either ball's horizon
   }
   Vec2 h1;

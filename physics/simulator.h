@@ -50,13 +50,13 @@ class Simulator {
 
  private:
   struct Pending {
-    double time;          // s, absolute
-    std::uint32_t seq;    // insertion order: earlier wins a time tie (§6.2)
+    double time;        // s, absolute
+    std::uint32_t seq;  // insertion order: earlier wins a time tie (§6.2)
     EventType type;
-    std::int8_t i;        // vector index of ball1
-    std::int8_t j;        // vector index of ball2 (collisions) or -1
-    std::uint8_t where;   // Rail or Pocket value
-    bool exact;           // false: a collision time from the fast scan, not yet GSL's
+    std::int8_t i;       // vector index of ball1
+    std::int8_t j;       // vector index of ball2 (collisions) or -1
+    std::uint8_t where;  // Rail or Pocket value
+    bool exact;          // false: a collision time from the fast scan, not yet GSL's
   };
   // The quartic of a collision queued with an inexact time. At most one collision per
   // ordered pair is queued at a time: its balls' events are removed before re-prediction.
@@ -87,8 +87,8 @@ class Simulator {
   };
   void updateBox(const Ball& ball, int b);
 
-  static constexpr double kNoHorizon = 1e300;      // s: a ball with no own event queued
-  static constexpr double kHorizonMargin = 1e-9;   // s per s of shot time, and absolute
+  static constexpr double kNoHorizon = 1e300;     // s: a ball with no own event queued
+  static constexpr double kHorizonMargin = 1e-9;  // s per s of shot time, and absolute
   // A fast-scan root is within ~1e-15 relative of GSL's; 1e-7 s is far beyond that error and
   // far below the spacing of real events. Roots this close to "now" go straight to GSL, so
   // the 1e-8 s rules of §6.3/§6.4 are applied to GSL's value.

@@ -5,8 +5,8 @@
 namespace ghostball::physics {
 namespace {
 
-constexpr std::array<std::string_view, 7> kPocketNames = {"SW", "W",  "NW",           "NE",
-                                                          "E",  "SE", "UNKNOWN_POCKET"};
+constexpr std::array<std::string_view, 7> kPocketNames = {
+    "SW", "W", "NW", "NE", "E", "SE", "UNKNOWN_POCKET"};
 
 }  // namespace
 
@@ -27,13 +27,20 @@ bool pocketFromName(std::string_view name, Pocket& out) {
 
 std::string_view railName(Rail r) {
   switch (r) {
-    case Rail::kSW: return "SW_RAIL";
-    case Rail::kNW: return "NW_RAIL";
-    case Rail::kN: return "N_RAIL";
-    case Rail::kNE: return "NE_RAIL";
-    case Rail::kSE: return "SE_RAIL";
-    case Rail::kS: return "S_RAIL";
-    case Rail::kUnknown: break;
+    case Rail::kSW:
+      return "SW_RAIL";
+    case Rail::kNW:
+      return "NW_RAIL";
+    case Rail::kN:
+      return "N_RAIL";
+    case Rail::kNE:
+      return "NE_RAIL";
+    case Rail::kSE:
+      return "SE_RAIL";
+    case Rail::kS:
+      return "S_RAIL";
+    case Rail::kUnknown:
+      break;
   }
   return "UNKNOWN_BOUNDARY";
 }
@@ -53,13 +60,20 @@ Vec2 pocketAimPoint(Pocket p) {
   constexpr double W = kTableWidth;
   constexpr double L = kTableLength;
   switch (p) {
-    case Pocket::kSW: return {d / 2, d / 2};
-    case Pocket::kW: return {0.0, L / 2};
-    case Pocket::kNW: return {d / 2, L - d / 2};
-    case Pocket::kNE: return {W - d / 2, L - d / 2};
-    case Pocket::kE: return {W, L / 2};
-    case Pocket::kSE: return {W - d / 2, d / 2};
-    case Pocket::kUnknown: break;
+    case Pocket::kSW:
+      return {d / 2, d / 2};
+    case Pocket::kW:
+      return {0.0, L / 2};
+    case Pocket::kNW:
+      return {d / 2, L - d / 2};
+    case Pocket::kNE:
+      return {W - d / 2, L - d / 2};
+    case Pocket::kE:
+      return {W, L / 2};
+    case Pocket::kSE:
+      return {W - d / 2, d / 2};
+    case Pocket::kUnknown:
+      break;
   }
   return {};
 }

@@ -11,7 +11,15 @@
 namespace ghostball::physics {
 
 // Table::Pocket.
-enum class Pocket : std::uint8_t { kSW = 0, kW = 1, kNW = 2, kNE = 3, kE = 4, kSE = 5, kUnknown = 6 };
+enum class Pocket : std::uint8_t {
+  kSW = 0,
+  kW = 1,
+  kNW = 2,
+  kNE = 3,
+  kE = 4,
+  kSE = 5,
+  kUnknown = 6
+};
 
 // Table::BoundaryId values used by rail events; "SW" is the west cushion below the side pocket.
 enum class Rail : std::uint8_t {

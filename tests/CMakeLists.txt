@@ -2,9 +2,22 @@ include(Catch)
 add_executable(ghostball_tests
   main.cpp
   conformance_test.cpp
+  cue_strike_test.cpp
+  motion_test.cpp
+  collisions_test.cpp
+  preconditions_test.cpp
+  rack_test.cpp
+  properties_test.cpp
+  allocation_test.cpp
+  quartic_test.cpp
+  fast_path_test.cpp
 )
+target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
   ghostball_warnings)
 target_compile_definitions(ghostball_tests PRIVATE
   GHOSTBALL_FIXTURES_DIR="${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz")
 catch_discover_tests(ghostball_tests)
+# GCC 12 reports a false maybe-uninitialized inside libstdc++'s <regex> (pulled in by Catch2's
+# main) when building with the sanitizers; it is not our code.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
