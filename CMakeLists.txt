@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GHOSTBALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GHOSTBALL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -26,6 +27,13 @@ if(GHOSTBALL_SANITIZE)
   target_link_options(ghostball_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(GHOSTBALL_FUZZ)
+  # Coverage for libFuzzer and the sanitizers on every translation unit of this build.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every component includes the others as "component/header.h" from the repository root.
 set(GHOSTBALL_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -35,6 +43,9 @@ add_subdirectory(protocol)
 add_subdirectory(agent)
 add_subdirectory(server-sim)
 add_subdirectory(cli)
+if(GHOSTBALL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -5,12 +5,14 @@ add_library(ghostball_physics
   cue_strike.cpp
   events.cpp
   motion.cpp
+  noise.cpp
   preconditions.cpp
   quartic.cpp
   rack.cpp
   rng.cpp
   simulator.cpp
   table.cpp
+  table_codec.cpp
   table_state.cpp
 )
 target_include_directories(ghostball_physics PUBLIC ${GHOSTBALL_ROOT})

@@ -1,4 +1,13 @@
 # rules: game state, referees (FastFiz 8-ball, 9-ball, BCA) and the game codecs. No I/O.
-add_library(ghostball_rules INTERFACE)
-target_include_directories(ghostball_rules INTERFACE ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_rules INTERFACE ghostball_physics)
+add_library(ghostball_rules
+  game.cpp
+  eight_ball.cpp
+  nine_ball.cpp
+  bca.cpp
+)
+target_include_directories(ghostball_rules PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_rules PUBLIC ghostball_physics PRIVATE ghostball_warnings)
+# The game-state codec (issue 3, written separately) joins the library when it lands.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game_codec.cpp)
+  target_sources(ghostball_rules PRIVATE game_codec.cpp)
+endif()

@@ -11,6 +11,13 @@ add_executable(ghostball_tests
   allocation_test.cpp
   quartic_test.cpp
   fast_path_test.cpp
+  rules_conformance_test.cpp
+  rules_eight_ball_test.cpp
+  rules_nine_ball_test.cpp
+  rules_bca_test.cpp
+  codec_table_test.cpp
+  codec_game_test.cpp
+  noise_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
