@@ -1,3 +1,17 @@
-# agent: the JPool-style planner (issues 5 and 8). Nothing here yet.
-add_library(ghostball_agent INTERFACE)
-target_link_libraries(ghostball_agent INTERFACE ghostball_physics)
+# agent: players and the agent executable (issue 4; the planner of issues 5 and 8 joins here).
+#
+# ghostball_agent: the players (conceder, random, greedy) and the in-process game loop. Pure
+#   computation on rules/ and physics/: nothing in it knows about sockets.
+# ghostball_agent_client (client/): the Boost.Asio client that carries a player's decisions
+#   over the protocol; and the `ghostball-agent` executable.
+add_library(ghostball_agent
+  player.cpp
+  random_player.cpp
+  greedy_player.cpp
+  local_game.cpp
+)
+target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
+  PRIVATE ghostball_warnings)
+
+add_subdirectory(client)

@@ -1,4 +1,5 @@
-// ghostball: the project's tools executable (simulate, check conformance, benchmark, demo).
+// ghostball: the project's tools executable (simulate, check conformance, benchmark, demo,
+// a local match, offline self-play).
 #include <CLI/CLI.hpp>
 
 #include <fstream>
@@ -10,6 +11,8 @@
 #include "cli/bench.h"
 #include "cli/conform.h"
 #include "cli/json_io.h"
+#include "cli/match.h"
+#include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
 #include "physics/rng.h"
@@ -140,10 +143,56 @@ int main(int argc, char** argv) {
   bench->add_option("--repeats", bench_repeats, "Best of this many runs")->capture_default_str();
   bench->add_option("--count", bench_count, "Shots per generated workload")->capture_default_str();
 
+  cli::MatchOptions match_o;
+  auto* match = app.add_subcommand(
+      "match", "Local match: a server, two agent processes, N games, a results table");
+  match->add_option("--games", match_o.games, "Games to play")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  match->add_option("--p1", match_o.p1, "Player of agent 1 (breaks game 1)")
+      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->capture_default_str();
+  match->add_option("--p2", match_o.p2, "Player of agent 2")
+      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->capture_default_str();
+  match->add_option("--db", match_o.db, "SQLite records file (default: a temporary directory)");
+  match->add_option("--clock", match_o.clock, "Seconds per player per game (0: no limit)")
+      ->capture_default_str();
+  match->add_option("--noise", match_o.noise, "FastFiz Gaussian noise factor (0: none)")
+      ->capture_default_str();
+  match->add_option("--ruleset", match_o.ruleset, "fastfiz | bca")
+      ->check(CLI::IsMember({"fastfiz", "bca"}))
+      ->capture_default_str();
+  match->add_option("--seed", match_o.seed, "Seed of the racks and the noise")
+      ->capture_default_str();
+  match->add_option("--timeout", match_o.timeout, "Seconds for the whole match (0: from the clock)")
+      ->capture_default_str();
+  match->add_option("--server-bin", match_o.server_bin, "ghostball-server to run");
+  match->add_option("--agent-bin", match_o.agent_bin, "ghostball-agent to run");
+  match->add_option("--log-level", match_o.log_level, "Agents' log level (logs go to files)")
+      ->capture_default_str();
+
+  cli::SelfplayOptions self_o;
+  auto* selfplay = app.add_subcommand(
+      "selfplay", "Games between two players in process (no network), with the server's noise");
+  selfplay->add_option("--games", self_o.games, "Games to play")->capture_default_str();
+  selfplay->add_option("--p1", self_o.p1, "First player (breaks the odd games)")
+      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->capture_default_str();
+  selfplay->add_option("--p2", self_o.p2, "Second player")
+      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->capture_default_str();
+  selfplay->add_option("--noise", self_o.noise, "FastFiz Gaussian noise factor (0: none)")
+      ->capture_default_str();
+  selfplay->add_option("--seed", self_o.seed, "Seed")->capture_default_str();
+  selfplay->add_flag("-v,--verbose", self_o.verbose, "A line per game");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*demo) return runDemo(demo_seed);
+    if (*match) return cli::runMatch(match_o);
+    if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);
     if (*conform) {
       int status = 0;

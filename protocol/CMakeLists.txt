@@ -1,3 +1,32 @@
-# protocol: the FastFiz-style agent protocol over TCP (issue 4). Nothing here yet.
-add_library(ghostball_protocol INTERFACE)
-target_link_libraries(ghostball_protocol INTERFACE ghostball_physics)
+# protocol: the FastFiz-style agent protocol (issue 4), in two layers.
+#
+# ghostball_protocol_wire: transport-free — errors, line framing, the JSON envelope, the message
+#   catalogue and its strict codec, GameState as JSON. No Asio: fuzzers, tools and a second
+#   transport (XML-RPC over HTTP) link only this.
+# ghostball_protocol: the Boost.Asio TCP layer on top — Session (one per connection, deadlines,
+#   write queue) and ClientConnection (the agents' side: connect, request/response by id).
+find_package(Threads REQUIRED)
+
+add_library(ghostball_protocol_wire
+  errors.cpp
+  line_framing.cpp
+  envelope.cpp
+  json_reader.cpp
+  state_json.cpp
+  messages.cpp
+)
+target_include_directories(ghostball_protocol_wire PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_physics nlohmann_json::nlohmann_json
+  PRIVATE ghostball_warnings)
+
+add_library(ghostball_protocol
+  session.cpp
+  listener.cpp
+  client_connection.cpp
+)
+target_link_libraries(ghostball_protocol PUBLIC ghostball_protocol_wire Boost::headers
+  Threads::Threads PRIVATE ghostball_warnings)
+
+add_executable(protocol_bench protocol_bench.cpp)
+# The bench's payload is a real racked state, formatted by the rules' codec.
+target_link_libraries(protocol_bench PRIVATE ghostball_protocol ghostball_rules ghostball_warnings)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Sets up (as root: installs packages), builds the release preset and runs the main job.
-# Until the server and agents exist (issue 4) the main job is the physics demo: a break from
-# FastFiz's racked state, printing its events and the final table.
+# Sets up (as root: installs packages), builds the release preset and runs the main job: a local
+# match (`ghostball match`: a server on a free loopback port, two agent processes, a results
+# table). Arguments go to `ghostball match`; the default is 2 games greedy vs greedy.
+#   sudo bash scripts/play.sh --games 10 --p2 random
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-./build/release/cli/ghostball demo "$@"
+./build/release/cli/ghostball match "$@"

@@ -1,3 +1,17 @@
-# server-sim: the reference game server (issue 4). Nothing here yet.
-add_library(ghostball_server INTERFACE)
-target_link_libraries(ghostball_server INTERFACE ghostball_physics ghostball_protocol)
+# server-sim: the reference game server (issue 4): ghostball_server (matches, clocks, noise,
+# records in SQLite, administration) and the `ghostball-server` executable.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+add_library(ghostball_server db.cpp records.cpp password.cpp server.cpp bot.cpp)
+target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules ghostball_protocol
+  PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
+
+add_executable(ghostball-server main.cpp)
+target_link_libraries(ghostball-server PRIVATE ghostball_server CLI11::CLI11 ghostball_warnings)
+
+# A benchmark, not a test: 64 concurrent random-vs-random games, and the loopback round trip.
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE ghostball_server ghostball_warnings)

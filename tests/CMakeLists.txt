@@ -18,13 +18,32 @@ add_executable(ghostball_tests
   codec_table_test.cpp
   codec_game_test.cpp
   noise_test.cpp
+  protocol_framing_test.cpp
+  protocol_messages_test.cpp
+  protocol_tcp_test.cpp
+  agent_players_test.cpp
+  agent_e2e_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
   ghostball_warnings)
+target_link_libraries(ghostball_tests PRIVATE ghostball_protocol)
+target_link_libraries(ghostball_tests PRIVATE ghostball_agent)
+# The end-to-end agent test runs `ghostball match` (a server and two agent processes).
+target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_CLI_BIN="$<TARGET_FILE:ghostball>")
 target_compile_definitions(ghostball_tests PRIVATE
   GHOSTBALL_FIXTURES_DIR="${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz")
 catch_discover_tests(ghostball_tests)
 # GCC 12 reports a false maybe-uninitialized inside libstdc++'s <regex> (pulled in by Catch2's
 # main) when building with the sanitizers; it is not our code.
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+
+# The reference server over real loopback TCP, and the kill -9 test that spawns ghostball-server.
+add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp)
+target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostball_server_tests PRIVATE ghostball_server Catch2::Catch2
+  ghostball_warnings)
+target_compile_definitions(ghostball_server_tests PRIVATE
+  GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
+add_dependencies(ghostball_server_tests ghostball-server)
+catch_discover_tests(ghostball_server_tests)

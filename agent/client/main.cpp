@@ -1,0 +1,80 @@
+// ghostball-agent: one player over the network. Connects to a ghostball server, registers and
+// plays every state the server hands it until stopped (SIGINT/SIGTERM) or --quit-after games.
+// Events go to stdout as key=value lines (see agent/client/agent_client.h), logs to stderr.
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+
+#include "agent/client/agent_client.h"
+#include "agent/player.h"
+
+int main(int argc, char** argv) {
+  using namespace ghostball;
+  CLI::App app{"ghostball-agent: plays 8-ball against a ghostball server"};
+  agent::AgentClientOptions o;
+  std::string player = "greedy";
+  std::uint64_t seed = 1;
+  std::int64_t poll_ms = o.poll_wait.count();
+  std::int64_t request_timeout_ms = o.connection.request_timeout.count();
+  std::int64_t keepalive_ms = o.connection.keepalive_interval.count();
+  std::string log_level = "info";
+  app.add_option("--host", o.host, "Server address")->capture_default_str();
+  app.add_option("--port", o.port, "Server port")->capture_default_str();
+  app.add_option("--name", o.name, "Agent name (1..64 bytes)")->required();
+  app.add_option("--password", o.password, "Agent password")->required();
+  app.add_option("--owner", o.owner, "Owner (optional)");
+  app.add_option("--config", o.config, "FastFiz agent config name (optional)");
+  app.add_option("--player", player, "Player plug-in")
+      ->check(CLI::IsMember(agent::playerNames()))
+      ->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the player's random choices")->capture_default_str();
+  app.add_option("--poll-ms", poll_ms, "get_shot long-poll limit (ms)")->capture_default_str();
+  app.add_option("--request-timeout-ms", request_timeout_ms, "Deadline of every request (ms)")
+      ->capture_default_str();
+  app.add_option("--keepalive-ms", keepalive_ms, "Ping after this much silence (ms)")
+      ->capture_default_str();
+  app.add_option("--margin", o.clock_margin, "Seconds of the clock kept in reserve")
+      ->capture_default_str();
+  app.add_option("--max-think", o.max_think, "Seconds per decision at most (0: the clock)")
+      ->capture_default_str();
+  app.add_option("--quit-after", o.quit_after_games, "Exit after this many games end (0: never)")
+      ->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  auto logger = spdlog::stderr_color_mt("agent");
+  logger->set_pattern("[%H:%M:%S.%e] [" + o.name + "] [%l] %v");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  o.poll_wait = std::chrono::milliseconds(poll_ms);
+  o.connection.request_timeout = std::chrono::milliseconds(request_timeout_ms);
+  o.connection.keepalive_interval = std::chrono::milliseconds(keepalive_ms);
+
+  boost::asio::io_context io;  // the I/O thread is this one; the player has its own worker
+  auto client = agent::AgentClient::create(io.get_executor(), agent::makePlayer(player, seed), o);
+  int status = 0;
+  client->setEventHandler([](const agent::AgentEvent& e) {
+    std::cout << agent::formatEvent(e) << std::endl;  // flushed: a parent reads it live
+  });
+  client->setStopHandler([&io, &status](int s) {
+    status = s;
+    // Let the close go out, then stop.
+    boost::asio::post(io, [&io] { io.stop(); });
+  });
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&client](const boost::system::error_code& ec, int) {
+    if (!ec) client->stop();
+  });
+  client->start();
+  io.run();
+  return status;
+}

@@ -1,0 +1,31 @@
+// `ghostball match`: the one-command local match. Starts `ghostball-server serve` on a free
+// loopback port with a temporary (or given) database, two `ghostball-agent` processes, creates
+// the match through the server's protocol admin interface (create_match), shows a live line per
+// game, prints the results table (the server's `results`) and where the records are.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace ghostball::cli {
+
+struct MatchOptions {
+  int games = 2;
+  std::string p1 = "greedy";
+  std::string p2 = "greedy";
+  std::string db;        // empty: a temporary directory's match.db
+  double clock = 600.0;  // s per player per game (0: no limit)
+  double noise = 1.0;    // FastFiz Gaussian factor (0: none)
+  std::string ruleset = "fastfiz";
+  std::uint64_t seed = 1;
+  double timeout = 0.0;    // s for the whole match (0: games × 2 × clock + 60, or 1 h)
+  bool fast_kdf = true;    // the server's --fast-kdf: a local match needs no costly hashing
+  std::string server_bin;  // default: next to this executable's build tree, then PATH
+  std::string agent_bin;
+  std::string log_level = "warn";
+};
+
+// 0 when every game finished; 1 on failure (a process died, timeout), with a message on stderr.
+int runMatch(const MatchOptions& o);
+
+}  // namespace ghostball::cli

@@ -1,0 +1,191 @@
+// ghostball-server: the reference server (serve) and its administration on the database file
+// (create-match, create-tournament, results, export-game). A running server picks up matches
+// created by the admin subcommands within its poll interval.
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include "server-sim/records.h"
+#include "server-sim/server.h"
+
+using namespace ghostball;
+using namespace ghostball::server;
+using nlohmann::json;
+
+namespace {
+
+struct MatchArgs {
+  int games = 2;
+  std::string ruleset = "fastfiz";
+  std::string noise = "2 0.5 0.5 0.1 0.125 0.075";
+  std::string noise2;
+  double clock = 600.0;
+  std::string mode = "normal";
+  std::uint64_t seed = 1;
+};
+
+void addMatchOptions(CLI::App* app, MatchArgs& m) {
+  app->add_option("--games", m.games, "games per match")->check(CLI::Range(1, 100000));
+  app->add_option("--ruleset", m.ruleset, "fastfiz | bca")
+      ->check(CLI::IsMember({"fastfiz", "bca"}));
+  app->add_option("--noise", m.noise,
+                  "FastFiz noise string for both players (\"1\": none, \"2 a b theta phi v\")");
+  app->add_option("--noise2", m.noise2, "the second agent's noise (default: --noise)");
+  app->add_option("--clock", m.clock, "seconds per player per game (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6));
+  app->add_option("--mode", m.mode, "normal | win_off_break")
+      ->check(CLI::IsMember({"normal", "win_off_break"}));
+  app->add_option("--seed", m.seed, "the match's seed (racks and noise)");
+}
+
+json matchJson(const MatchArgs& m) {
+  json j{{"games", m.games}, {"ruleset", m.ruleset}, {"noise", m.noise},
+         {"clock", m.clock}, {"mode", m.mode},       {"seed", m.seed}};
+  if (!m.noise2.empty()) j["noise2"] = m.noise2;
+  return j;
+}
+
+std::atomic<int> g_signal{0};
+void onSignal(int s) {
+  g_signal.store(s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ghostball-server: the reference 8-ball tournament server"};
+  app.require_subcommand(1);
+  std::string db = "ghostball.db";
+  std::string log_level = "info";
+
+  auto* serve = app.add_subcommand("serve", "run the server");
+  std::string host = "127.0.0.1";
+  int port = 4590;
+  int workers = 2;
+  std::string port_file;
+  bool fast_kdf = false;
+  serve->add_option("--db", db, "SQLite database file (created if missing)");
+  serve->add_option("--host", host, "address to listen on");
+  serve->add_option("--port", port, "port (0: any free port)")->check(CLI::Range(0, 65535));
+  serve->add_option("--workers", workers, "simulation and database threads")
+      ->check(CLI::Range(1, 256));
+  serve->add_option("--port-file", port_file, "write the bound port to this file");
+  serve->add_option("--log-level", log_level, "trace|debug|info|warn|error|off");
+  serve->add_flag("--fast-kdf", fast_kdf,
+                  "hash passwords at libsodium's minimal cost (tests and benchmarks only)");
+
+  auto* cm = app.add_subcommand("create-match", "schedule a match between two agents");
+  std::string a1, a2;
+  MatchArgs margs;
+  cm->add_option("--db", db, "SQLite database file");
+  cm->add_option("agent1", a1, "first agent's name (breaks game 1)")->required();
+  cm->add_option("agent2", a2, "second agent's name")->required();
+  addMatchOptions(cm, margs);
+
+  auto* ct = app.add_subcommand("create-tournament", "schedule a round robin");
+  std::vector<std::string> agents;
+  std::string tname = "tournament";
+  MatchArgs targs;
+  ct->add_option("--db", db, "SQLite database file");
+  ct->add_option("--name", tname, "tournament name");
+  ct->add_option("agents", agents, "agent names")->required()->expected(2, 1000);
+  addMatchOptions(ct, targs);
+
+  auto* rs = app.add_subcommand("results", "print a results table");
+  std::int64_t match_id = 0, tournament_id = 0;
+  bool as_json = false;
+  rs->add_option("--db", db, "SQLite database file");
+  rs->add_option("--match", match_id, "only this match");
+  rs->add_option("--tournament", tournament_id, "only this tournament");
+  rs->add_flag("--json", as_json, "print JSON instead of a table");
+
+  auto* eg = app.add_subcommand("export-game", "print a game as JSON");
+  std::int64_t game_id = 0;
+  std::string out_file;
+  eg->add_option("--db", db, "SQLite database file");
+  eg->add_option("game_id", game_id, "the game")->required();
+  eg->add_option("-o,--output", out_file, "write to this file instead of stdout");
+
+  CLI11_PARSE(app, argc, argv);
+
+  auto logger = spdlog::stderr_color_mt("ghostball-server");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  try {
+    if (serve->parsed()) {
+      ServerOptions o;
+      o.db_path = db;
+      o.host = host;
+      o.port = static_cast<std::uint16_t>(port);
+      o.workers = workers;
+      if (fast_kdf) o.kdf = KdfCost::minimal();
+      Server server(o);
+      if (auto e = server.start()) {
+        std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());
+        return 1;
+      }
+      if (!port_file.empty()) {
+        const std::string tmp = port_file + ".tmp";
+        std::ofstream(tmp) << server.port() << "\n";
+        std::rename(tmp.c_str(), port_file.c_str());
+      }
+      std::printf("ghostball-server listening on %s:%u\n", host.c_str(), server.port());
+      std::fflush(stdout);
+      std::signal(SIGINT, onSignal);
+      std::signal(SIGTERM, onSignal);
+      while (g_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      server.stop();
+      return 0;
+    }
+    Db database(db);
+    createSchema(database);
+    if (cm->parsed()) {
+      json j = matchJson(margs);
+      j["agents"] = json::array({a1, a2});
+      std::printf("%lld\n", static_cast<long long>(createMatch(database, matchSpecFromJson(j))));
+    } else if (ct->parsed()) {
+      json j = matchJson(targs);
+      j["agents"] = json::array({"_a", "_b"});
+      std::printf("%lld\n", static_cast<long long>(
+                                createTournament(database, tname, agents, matchSpecFromJson(j))));
+    } else if (rs->parsed()) {
+      auto r = results(database, match_id ? std::optional(match_id) : std::nullopt,
+                       tournament_id ? std::optional(tournament_id) : std::nullopt);
+      if (as_json)
+        std::printf("%s\n", r.dump(2).c_str());
+      else {
+        std::printf("%s", formatResultsTable(r).c_str());
+        for (const auto& m : r["matches"])
+          std::printf("match %lld: %s vs %s, %lld/%lld games, %s\n",
+                      static_cast<long long>(m["match_id"].get<std::int64_t>()),
+                      m["agent1"].get<std::string>().c_str(),
+                      m["agent2"].get<std::string>().c_str(),
+                      static_cast<long long>(m["games_done"].get<std::int64_t>()),
+                      static_cast<long long>(m["games"].get<std::int64_t>()),
+                      m["status"].get<std::string>().c_str());
+      }
+    } else if (eg->parsed()) {
+      auto g = exportGame(database, game_id);
+      if (!g) {
+        std::fprintf(stderr, "ghostball-server: no game %lld\n", static_cast<long long>(game_id));
+        return 1;
+      }
+      if (out_file.empty())
+        std::printf("%s\n", g->dump(1).c_str());
+      else
+        std::ofstream(out_file) << g->dump(1) << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ghostball-server: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

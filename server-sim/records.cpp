@@ -1,0 +1,381 @@
+#include "server-sim/records.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+namespace ghostball::server {
+
+using nlohmann::json;
+
+void createSchema(Db& db) {
+  db.exec(R"SQL(
+CREATE TABLE IF NOT EXISTS agents(
+  id INTEGER PRIMARY KEY, name TEXT NOT NULL, config TEXT NOT NULL DEFAULT '',
+  owner TEXT NOT NULL DEFAULT '', pwhash TEXT, created_at REAL NOT NULL, UNIQUE(name, config));
+CREATE TABLE IF NOT EXISTS tournaments(
+  id INTEGER PRIMARY KEY, name TEXT NOT NULL, games_per_match INTEGER NOT NULL,
+  created_at REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS matches(
+  id INTEGER PRIMARY KEY, tournament_id INTEGER REFERENCES tournaments(id),
+  agent1 INTEGER NOT NULL REFERENCES agents(id), agent2 INTEGER NOT NULL REFERENCES agents(id),
+  games INTEGER NOT NULL, game_type INTEGER NOT NULL DEFAULT 1, ruleset TEXT NOT NULL,
+  noise1 TEXT NOT NULL, noise2 TEXT NOT NULL, clock REAL NOT NULL, mode TEXT NOT NULL,
+  seed INTEGER NOT NULL, status TEXT NOT NULL, created_at REAL NOT NULL, finished_at REAL);
+CREATE TABLE IF NOT EXISTS games(
+  id INTEGER PRIMARY KEY, match_id INTEGER NOT NULL REFERENCES matches(id),
+  game_no INTEGER NOT NULL, player1 INTEGER NOT NULL, player2 INTEGER NOT NULL,
+  status TEXT NOT NULL, winner INTEGER, end_reason INTEGER, started_at REAL NOT NULL,
+  ended_at REAL, UNIQUE(match_id, game_no));
+CREATE TABLE IF NOT EXISTS states(
+  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id), seq INTEGER NOT NULL,
+  agent_id INTEGER, state_info TEXT NOT NULL, state_json TEXT NOT NULL,
+  time_left REAL NOT NULL, time_left_opp REAL NOT NULL, created_at REAL NOT NULL,
+  UNIQUE(game_id, seq));
+CREATE TABLE IF NOT EXISTS shots(
+  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id),
+  state_id INTEGER NOT NULL REFERENCES states(id), agent_id INTEGER NOT NULL,
+  a REAL, b REAL, theta REAL, phi REAL, v REAL,
+  na REAL, nb REAL, ntheta REAL, nphi REAL, nv REAL,
+  cue_x REAL, cue_y REAL, ball INTEGER, pocket INTEGER, decision INTEGER,
+  time_spent_client REAL, time_spent REAL, result TEXT NOT NULL, foul INTEGER NOT NULL DEFAULT 0,
+  summary TEXT, created_at REAL NOT NULL);
+CREATE INDEX IF NOT EXISTS shots_game ON shots(game_id);
+CREATE INDEX IF NOT EXISTS states_game ON states(game_id);
+CREATE INDEX IF NOT EXISTS games_match ON games(match_id);
+)SQL");
+}
+
+double nowEpoch() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+const char* matchModeName(MatchMode m) {
+  return m == MatchMode::kWinOffBreak ? "win_off_break" : "normal";
+}
+std::optional<MatchMode> matchModeFromName(std::string_view s) {
+  if (s == "normal") return MatchMode::kNormal;
+  if (s == "win_off_break") return MatchMode::kWinOffBreak;
+  return std::nullopt;
+}
+const char* rulesetName(rules::Ruleset r) {
+  return r == rules::Ruleset::kBca ? "bca" : "fastfiz";
+}
+std::optional<rules::Ruleset> rulesetFromName(std::string_view s) {
+  if (s == "fastfiz") return rules::Ruleset::kFastFiz;
+  if (s == "bca") return rules::Ruleset::kBca;
+  return std::nullopt;
+}
+
+namespace {
+
+physics::Noise noiseFromJson(const json& j, const char* field) {
+  if (j.is_number()) {
+    const double f = j.get<double>();
+    if (!(f >= 0.0 && f <= 1000.0))
+      throw std::invalid_argument(std::string(field) + ": factor must be in 0..1000");
+    return f == 0.0 ? physics::Noise::none() : physics::Noise::fastfiz(f);
+  }
+  if (j.is_string()) {
+    auto n = physics::parseNoise(j.get<std::string>());
+    if (!n) throw std::invalid_argument(std::string(field) + ": not a FastFiz noise string");
+    return n.value();
+  }
+  throw std::invalid_argument(std::string(field) + ": a noise string or a factor");
+}
+
+std::string agentName(Db& db, std::int64_t id) {
+  auto s = db.prepare("SELECT name FROM agents WHERE id=?1");
+  s.args(id);
+  return s.step() ? s.text(0) : std::string();
+}
+
+}  // namespace
+
+MatchSpec matchSpecFromJson(const json& a) {
+  if (!a.is_object()) throw std::invalid_argument("arguments must be an object");
+  MatchSpec m;
+  auto str = [&](const char* k) {
+    if (!a.at(k).is_string()) throw std::invalid_argument(std::string(k) + ": a string");
+    return a.at(k).get<std::string>();
+  };
+  for (auto it = a.begin(); it != a.end(); ++it) {
+    const std::string& k = it.key();
+    const json& v = it.value();
+    if (k == "agents") {
+      if (!v.is_array() || v.size() != 2 || !v[0].is_string() || !v[1].is_string())
+        throw std::invalid_argument("agents: two agent names");
+      m.agent1 = v[0].get<std::string>();
+      m.agent2 = v[1].get<std::string>();
+    } else if (k == "agent1") {
+      m.agent1 = str("agent1");
+    } else if (k == "agent2") {
+      m.agent2 = str("agent2");
+    } else if (k == "games") {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
+        throw std::invalid_argument("games: an integer 1..100000");
+      m.games = v.get<int>();
+    } else if (k == "ruleset") {
+      auto r = v.is_string() ? rulesetFromName(v.get<std::string>()) : std::nullopt;
+      if (!r) throw std::invalid_argument("ruleset: fastfiz or bca");
+      m.ruleset = *r;
+    } else if (k == "noise") {
+      m.noise1 = m.noise2 = noiseFromJson(v, "noise");
+    } else if (k == "noise2") {
+      m.noise2 = noiseFromJson(v, "noise2");
+    } else if (k == "clock") {
+      if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1e6))
+        throw std::invalid_argument("clock: seconds 0..1e6 (0: no limit)");
+      m.clock = v.get<double>();
+    } else if (k == "mode") {
+      auto md = v.is_string() ? matchModeFromName(v.get<std::string>()) : std::nullopt;
+      if (!md) throw std::invalid_argument("mode: normal or win_off_break");
+      m.mode = *md;
+    } else if (k == "seed") {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
+        throw std::invalid_argument("seed: a non-negative integer");
+      m.seed = v.get<std::uint64_t>();
+    } else {
+      throw std::invalid_argument("unknown argument '" + k + "'");
+    }
+  }
+  if (m.agent1.empty() || m.agent2.empty())
+    throw std::invalid_argument("two agents are required (agents: [a, b])");
+  if (m.agent1 == m.agent2) throw std::invalid_argument("an agent cannot play itself");
+  return m;
+}
+
+std::optional<std::int64_t> findAgent(Db& db, const std::string& name, const std::string& config) {
+  auto s = db.prepare("SELECT id FROM agents WHERE name=?1 AND config=?2");
+  s.args(name, config);
+  if (s.step()) return s.integer(0);
+  return std::nullopt;
+}
+
+std::int64_t findOrCreateAgent(Db& db, const std::string& name, const std::string& config) {
+  if (auto id = findAgent(db, name, config)) return *id;
+  db.prepare("INSERT INTO agents(name, config, created_at) VALUES(?1, ?2, ?3)")
+      .args(name, config, nowEpoch())
+      .run();
+  return db.lastInsertId();
+}
+
+std::int64_t createMatch(Db& db, const MatchSpec& spec) {
+  Db::Tx tx(db);
+  const auto a1 = findOrCreateAgent(db, spec.agent1);
+  const auto a2 = findOrCreateAgent(db, spec.agent2);
+  db.prepare(
+        "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
+        "clock, mode, seed, status, created_at) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'scheduled', ?11)")
+      .args(spec.tournament_id, a1, a2, spec.games, rulesetName(spec.ruleset),
+            physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
+            matchModeName(spec.mode), static_cast<std::int64_t>(spec.seed), nowEpoch())
+      .run();
+  const auto id = db.lastInsertId();
+  tx.commit();
+  return id;
+}
+
+std::int64_t createTournament(Db& db, const std::string& name,
+                              const std::vector<std::string>& agents, MatchSpec spec) {
+  if (agents.size() < 2) throw std::invalid_argument("a tournament needs two agents or more");
+  for (std::size_t i = 0; i < agents.size(); ++i)
+    for (std::size_t j = i + 1; j < agents.size(); ++j)
+      if (agents[i] == agents[j]) throw std::invalid_argument("duplicate agent " + agents[i]);
+  std::int64_t tid = 0;
+  {
+    Db::Tx tx(db);
+    db.prepare("INSERT INTO tournaments(name, games_per_match, created_at) VALUES(?1, ?2, ?3)")
+        .args(name, spec.games, nowEpoch())
+        .run();
+    tid = db.lastInsertId();
+    tx.commit();
+  }
+  std::uint64_t k = 0;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    for (std::size_t j = i + 1; j < agents.size(); ++j) {
+      MatchSpec m = spec;
+      m.agent1 = agents[i];
+      m.agent2 = agents[j];
+      m.tournament_id = tid;
+      m.seed = spec.seed + 7919 * ++k;
+      createMatch(db, m);
+    }
+  }
+  return tid;
+}
+
+json results(Db& db, std::optional<std::int64_t> match_id,
+             std::optional<std::int64_t> tournament_id) {
+  // The match filter, applied through a temporary list of match ids.
+  std::vector<std::int64_t> ids;
+  {
+    auto s = db.prepare(
+        "SELECT id FROM matches WHERE (?1 IS NULL OR id=?1) AND (?2 IS NULL OR tournament_id=?2) "
+        "ORDER BY id");
+    s.args(match_id, tournament_id);
+    while (s.step()) ids.push_back(s.integer(0));
+  }
+  json out{{"agents", json::array()}, {"matches", json::array()}};
+  struct Row {
+    std::int64_t games = 0, wins = 0, off_break = 0, shots = 0, fouls = 0;
+    double think = 0.0;
+  };
+  std::map<std::int64_t, Row> rows;
+  for (auto mid : ids) {
+    auto m = db.prepare(
+        "SELECT status, games, agent1, agent2, mode, "
+        "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
+        "FROM matches m WHERE id=?1");
+    m.args(mid);
+    if (!m.step()) continue;
+    const auto a1 = m.integer(2), a2 = m.integer(3);
+    out["matches"].push_back({{"match_id", mid},
+                              {"status", m.text(0)},
+                              {"games", m.integer(1)},
+                              {"games_done", m.integer(5)},
+                              {"mode", m.text(4)},
+                              {"agent1", agentName(db, a1)},
+                              {"agent2", agentName(db, a2)}});
+    rows[a1];
+    rows[a2];
+    auto g = db.prepare(
+        "SELECT g.id, g.player1, g.player2, g.winner, "
+        "(SELECT COUNT(*) FROM shots s WHERE s.game_id=g.id AND s.agent_id=g.player2 "
+        " AND s.result IN ('ok','ok_lost_turn')) "
+        "FROM games g WHERE g.match_id=?1 AND g.status='finished'");
+    g.args(mid);
+    while (g.step()) {
+      const auto p1 = g.integer(1), p2 = g.integer(2);
+      rows[p1].games++;
+      rows[p2].games++;
+      if (!g.isNull(3)) {
+        const auto w = g.integer(3);
+        rows[w].wins++;
+        if (w == p1 && g.integer(4) == 0) rows[w].off_break++;
+      }
+    }
+    auto s = db.prepare(
+        "SELECT s.agent_id, COUNT(*), SUM(s.foul), SUM(s.time_spent) FROM shots s "
+        "JOIN games g ON g.id=s.game_id WHERE g.match_id=?1 AND s.result IN ('ok','ok_lost_turn') "
+        "GROUP BY s.agent_id");
+    s.args(mid);
+    while (s.step()) {
+      auto& r = rows[s.integer(0)];
+      r.shots += s.integer(1);
+      r.fouls += s.integer(2);
+      r.think += s.real(3);
+    }
+  }
+  for (auto& [aid, r] : rows) {
+    out["agents"].push_back({{"agent_id", aid},
+                             {"name", agentName(db, aid)},
+                             {"games", r.games},
+                             {"wins", r.wins},
+                             {"off_break_wins", r.off_break},
+                             {"shots", r.shots},
+                             {"fouls", r.fouls},
+                             {"mean_think_s", r.shots > 0 ? r.think / double(r.shots) : 0.0}});
+  }
+  return out;
+}
+
+std::string formatResultsTable(const json& res) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-24s %6s %6s %9s %7s %6s %10s\n", "agent", "games", "wins",
+                "off-break", "shots", "fouls", "think/shot");
+  out += line;
+  for (const auto& a : res.at("agents")) {
+    std::snprintf(line, sizeof line, "%-24s %6lld %6lld %9lld %7lld %6lld %9.3fs\n",
+                  a.at("name").get<std::string>().c_str(),
+                  static_cast<long long>(a.at("games").get<std::int64_t>()),
+                  static_cast<long long>(a.at("wins").get<std::int64_t>()),
+                  static_cast<long long>(a.at("off_break_wins").get<std::int64_t>()),
+                  static_cast<long long>(a.at("shots").get<std::int64_t>()),
+                  static_cast<long long>(a.at("fouls").get<std::int64_t>()),
+                  a.at("mean_think_s").get<double>());
+    out += line;
+  }
+  return out;
+}
+
+std::optional<json> exportGame(Db& db, std::int64_t game_id) {
+  auto g = db.prepare(
+      "SELECT g.match_id, g.game_no, g.player1, g.player2, g.status, g.winner, g.end_reason, "
+      "g.started_at, g.ended_at, m.ruleset, m.noise1, m.noise2, m.clock, m.mode, m.seed, "
+      "m.agent1 FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
+  g.args(game_id);
+  if (!g.step()) return std::nullopt;
+  const auto p1 = g.integer(2), p2 = g.integer(3);
+  const bool p1_is_agent1 = p1 == g.integer(15);
+  json out{{"game_id", game_id},
+           {"match_id", g.integer(0)},
+           {"game_no", g.integer(1)},
+           {"player1", {{"agent_id", p1}, {"name", agentName(db, p1)}}},
+           {"player2", {{"agent_id", p2}, {"name", agentName(db, p2)}}},
+           {"status", g.text(4)},
+           {"winner", g.isNull(5) ? json(nullptr) : json(g.integer(5))},
+           {"end_reason", g.isNull(6) ? json(nullptr) : json(g.integer(6))},
+           {"started_at", g.real(7)},
+           {"ended_at", g.isNull(8) ? json(nullptr) : json(g.real(8))},
+           {"ruleset", g.text(9)},
+           {"noise_player1", p1_is_agent1 ? g.text(10) : g.text(11)},
+           {"noise_player2", p1_is_agent1 ? g.text(11) : g.text(10)},
+           {"clock", g.real(12)},
+           {"mode", g.text(13)},
+           {"seed", g.integer(14)},
+           {"states", json::array()},
+           {"shots", json::array()}};
+  auto s = db.prepare(
+      "SELECT id, seq, agent_id, state_info, state_json, created_at FROM states "
+      "WHERE game_id=?1 ORDER BY seq");
+  s.args(game_id);
+  while (s.step()) {
+    out["states"].push_back({{"state_id", s.integer(0)},
+                             {"seq", s.integer(1)},
+                             {"to_move", s.isNull(2) ? json(nullptr) : json(s.integer(2))},
+                             {"state_info", s.text(3)},
+                             {"state", json::parse(s.text(4))},
+                             {"created_at", s.real(5)}});
+  }
+  auto h = db.prepare(
+      "SELECT id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, nphi, nv, cue_x, "
+      "cue_y, ball, pocket, decision, time_spent_client, time_spent, result, foul, summary, "
+      "created_at FROM shots WHERE game_id=?1 ORDER BY id");
+  h.args(game_id);
+  while (h.step()) {
+    json shot{{"shot_id", h.integer(0)},
+              {"state_id", h.integer(1)},
+              {"agent_id", h.integer(2)},
+              {"intended",
+               {{"a", h.real(3)},
+                {"b", h.real(4)},
+                {"theta", h.real(5)},
+                {"phi", h.real(6)},
+                {"v", h.real(7)}}},
+              {"executed", h.isNull(8) ? json(nullptr)
+                                       : json{{"a", h.real(8)},
+                                              {"b", h.real(9)},
+                                              {"theta", h.real(10)},
+                                              {"phi", h.real(11)},
+                                              {"v", h.real(12)}}},
+              {"cue_x", h.real(13)},
+              {"cue_y", h.real(14)},
+              {"ball", h.integer(15)},
+              {"pocket", h.integer(16)},
+              {"decision", h.integer(17)},
+              {"time_spent_client", h.real(18)},
+              {"time_spent", h.real(19)},
+              {"result", h.text(20)},
+              {"foul", h.integer(21) != 0},
+              {"summary", h.isNull(22) ? json(nullptr) : json::parse(h.text(22))},
+              {"created_at", h.real(23)}};
+    out["shots"].push_back(std::move(shot));
+  }
+  return out;
+}
+
+}  // namespace ghostball::server

@@ -1,0 +1,84 @@
+// The server's records in SQLite (schema below, created on open) and the administration that
+// works on the file alone — so `ghostball-server create-match` and friends run with or without a
+// server on the same database (a running server picks up scheduled matches within its poll
+// interval). All functions expect the caller to serialise access to the Db.
+//
+//   agents(id, name, config, owner, pwhash)                FastFiz's identity is (name, config);
+//                                                          pwhash NULL: created by an admin, the
+//                                                          first register_agent sets it
+//   tournaments(id, name, games_per_match)
+//   matches(id, tournament_id, agent1, agent2, games, game_type, ruleset, noise1, noise2,
+//           clock, mode, seed, status: scheduled|running|finished)
+//   games(id, match_id, game_no, player1 (breaks), player2, status: playing|finished,
+//         winner, end_reason, shots)
+//   states(id = state_id, game_id, seq, agent_id (to move; NULL when terminal), state_info,
+//          state_json, time_left, time_left_opp)
+//   shots(id, game_id, state_id, agent_id, a b theta phi v (intended), na nb ntheta nphi nv
+//         (executed, after noise), cue_x, cue_y, ball, pocket, decision, time_spent_client,
+//         time_spent (the server's), result, foul, summary (JSON event summary))
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "physics/noise.h"
+#include "rules/game_state.h"
+#include "server-sim/db.h"
+
+namespace ghostball::server {
+
+void createSchema(Db& db);
+double nowEpoch();  // wall clock, seconds since 1970
+
+// What a match plays. Agents are named (name, config "") and created as placeholders if new.
+enum class MatchMode : std::uint8_t { kNormal = 0, kWinOffBreak = 1 };
+const char* matchModeName(MatchMode m);
+std::optional<MatchMode> matchModeFromName(std::string_view s);
+const char* rulesetName(rules::Ruleset r);
+std::optional<rules::Ruleset> rulesetFromName(std::string_view s);
+
+struct MatchSpec {
+  std::string agent1;
+  std::string agent2;
+  int games = 2;
+  rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
+  physics::Noise noise1 = physics::Noise::fastfiz();  // agent1's
+  physics::Noise noise2 = physics::Noise::fastfiz();  // agent2's
+  double clock = 600.0;                               // s per player per game; 0: no limit
+  MatchMode mode = MatchMode::kNormal;
+  std::uint64_t seed = 1;
+  std::optional<std::int64_t> tournament_id;
+};
+
+// Parses admin arguments (JSON object: agent1, agent2 or agents [a, b], games, ruleset, noise
+// (FastFiz noise string or a factor number), noise2, clock, mode, seed). Throws
+// std::invalid_argument with a message on bad input.
+MatchSpec matchSpecFromJson(const nlohmann::json& args);
+
+std::int64_t findOrCreateAgent(Db& db, const std::string& name, const std::string& config = "");
+std::optional<std::int64_t> findAgent(Db& db, const std::string& name,
+                                      const std::string& config = "");
+// Inserts a scheduled match; returns its id.
+std::int64_t createMatch(Db& db, const MatchSpec& spec);
+// A round robin among `agents` (every pair once); `spec` gives games/noise/clock/... Returns the
+// tournament id; the matches are scheduled.
+std::int64_t createTournament(Db& db, const std::string& name,
+                              const std::vector<std::string>& agents, MatchSpec spec);
+
+// {"agents":[{agent_id,name,games,wins,off_break_wins,shots,fouls,mean_think_s}...],
+//  "matches":[{match_id,status,games,games_done,agent1,agent2}...]} for a match, a tournament
+// or (both empty) everything.
+nlohmann::json results(Db& db, std::optional<std::int64_t> match_id,
+                       std::optional<std::int64_t> tournament_id);
+// A fixed-width text table of results()["agents"].
+std::string formatResultsTable(const nlohmann::json& results);
+
+// The whole game: match, players, every state and every submission in order. nullopt if there
+// is no such game.
+std::optional<nlohmann::json> exportGame(Db& db, std::int64_t game_id);
+
+}  // namespace ghostball::server

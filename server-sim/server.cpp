@@ -1,0 +1,1022 @@
+#include "server-sim/server.h"
+
+#include <algorithm>
+#include <functional>
+#include <future>
+#include <stdexcept>
+#include <utility>
+
+#include <spdlog/spdlog.h>
+#include <boost/asio/post.hpp>
+
+#include "physics/rng.h"
+#include "physics/simulator.h"
+#include "protocol/state_json.h"
+#include "rules/game.h"
+#include "rules/game_codec.h"
+
+namespace ghostball::server {
+
+using nlohmann::json;
+using protocol::Error;
+using protocol::ErrorCode;
+using protocol::Message;
+using protocol::RequestId;
+
+namespace {
+
+constexpr const char* kServerName = "ghostball-server/0.1.0";
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c,
+                      std::uint64_t salt) {
+  std::uint64_t h = splitmix(seed ^ salt);
+  h = splitmix(h ^ a);
+  h = splitmix(h ^ b);
+  return splitmix(h ^ c);
+}
+constexpr std::uint64_t kRackSalt = 0x5241434Bull;   // "RACK"
+constexpr std::uint64_t kNoiseSalt = 0x4E4F4953ull;  // "NOIS"
+constexpr std::uint64_t kRulesSalt = 0x52554C45ull;  // "RULE"
+
+const char* resultName(rules::ShotResult r) {
+  switch (r) {
+    case rules::ShotResult::kOk:
+      return "ok";
+    case rules::ShotResult::kOkLostTurn:
+      return "ok_lost_turn";
+    case rules::ShotResult::kBadParams:
+      return "bad_params";
+    case rules::ShotResult::kShotImpossible:
+      return "shot_impossible";
+    case rules::ShotResult::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+json summaryJson(const physics::ShotSummary& s) {
+  json pocketed = json::array();
+  for (int i = 0; i < s.num_pocketed; ++i)
+    pocketed.push_back({{"ball", int(s.pocketed[std::size_t(i)].ball)},
+                        {"pocket", int(s.pocketed[std::size_t(i)].pocket)}});
+  return {{"pocketed", pocketed},
+          {"first_ball_hit", int(s.first_collision_ball2)},
+          {"rail_contacts", s.rail_contacts},
+          {"rail_contacts_after_first_contact", s.rail_contacts_after_first_contact},
+          {"scratch", s.scratch},
+          {"events", s.num_events},
+          {"duration", s.duration}};
+}
+
+struct AdminError {
+  Error error;
+};
+[[noreturn]] void adminFail(ErrorCode code, std::string msg) {
+  throw AdminError{Error{code, std::move(msg)}};
+}
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// One connection: decodes, checks the session's stage (hello, register) and hands requests to
+// the server. Runs on the session's strand.
+
+class Server::ConnHandler : public protocol::SessionHandler,
+                            public std::enable_shared_from_this<Server::ConnHandler> {
+ public:
+  explicit ConnHandler(Server& server) : server_(server) {}
+
+  void onOpen(protocol::Session& s) override {
+    session_ = s.shared_from_this();
+    remote_ = s.remote();
+  }
+
+  void onMessage(protocol::Session&, json j) override {
+    auto decoded = protocol::fromJson(j);
+    if (!decoded) {
+      reject(protocol::errorFor(j, decoded.error()));
+      return;
+    }
+    Message& m = decoded.value();
+    if (!protocol::isRequest(m)) {
+      reject(protocol::ErrorResponse{
+          protocol::messageId(m),
+          Error{ErrorCode::kBadRequest,
+                std::string(protocol::messageType(m)) + " is not a request"}});
+      return;
+    }
+    if (auto* h = std::get_if<protocol::Hello>(&m)) {
+      if (auto e = protocol::helloMismatch(*h)) {
+        reject(protocol::ErrorResponse{h->id, *e});
+        return;
+      }
+      hello_ = true;
+      send(protocol::HelloResult{
+          h->id, std::string(protocol::kProtocolName), protocol::kProtocolVersion, kServerName,
+          static_cast<std::int64_t>(server_.options_.session.max_line_bytes)});
+      return;
+    }
+    const RequestId id = *protocol::messageId(m);
+    if (!hello_) {
+      reject(protocol::ErrorResponse{id, Error{ErrorCode::kHelloRequired, "say hello first"}});
+      return;
+    }
+    if (std::holds_alternative<protocol::Ping>(m)) {
+      send(protocol::PingResult{id});
+    } else if (auto* r = std::get_if<protocol::RegisterAgent>(&m)) {
+      server_.handleRegister(shared_from_this(), std::move(*r));
+    } else if (auto* a = std::get_if<protocol::Admin>(&m)) {
+      if (!server_.options_.allow_admin) {
+        reject(protocol::ErrorResponse{
+            id, Error{ErrorCode::kForbidden, "admin commands need an admin session"}});
+        return;
+      }
+      asio::post(*server_.pool_, [self = shared_from_this(), req = std::move(*a)] {
+        auto res = self->server_.admin(req.command, req.args);
+        if (res)
+          self->send(protocol::AdminResult{req.id, res.value()});
+        else
+          self->reject(protocol::ErrorResponse{req.id, res.error()});
+      });
+    } else if (agent_id_.load() == 0) {
+      reject(protocol::ErrorResponse{id, Error{ErrorCode::kNotRegistered, "register_agent first"}});
+    } else if (auto* g = std::get_if<protocol::GetShot>(&m)) {
+      server_.handleGetShot(shared_from_this(), *g);
+    } else if (auto* s = std::get_if<protocol::SubmitShot>(&m)) {
+      server_.handleSubmit(shared_from_this(), std::move(*s));
+    }
+  }
+
+  void onClose(protocol::Session&, const protocol::CloseReason& reason) override {
+    spdlog::debug("connection {} closed: {}", remote_, reason.describe());
+    server_.dropConn(this, agent_id_.load());
+  }
+
+  void send(const Message& m) {
+    if (auto s = session_.lock()) s->send(protocol::toJson(m));
+  }
+  // Every rejected client input is a warning.
+  void reject(const protocol::ErrorResponse& e) {
+    spdlog::warn("{} (agent {}): rejected: {}", remote_, agent_id_.load(),
+                 protocol::describe(e.error));
+    send(e);
+  }
+  void reject(RequestId id, ErrorCode code, std::string msg) {
+    reject(protocol::ErrorResponse{id, Error{code, std::move(msg)}});
+  }
+  std::shared_ptr<protocol::Session> session() const { return session_.lock(); }
+
+  Server& server_;
+  std::weak_ptr<protocol::Session> session_;
+  std::string remote_;
+  bool hello_ = false;                     // strand only
+  std::atomic<std::int64_t> agent_id_{0};  // set under mu_
+  bool long_poll_ = false;                 // under mu_
+};
+
+// ---------------------------------------------------------------------------------------------
+
+Server::Server(ServerOptions options) : options_(std::move(options)) {}
+
+Server::~Server() {
+  stop();
+}
+
+std::optional<Error> Server::start() {
+  if (started_) return Error{ErrorCode::kBusy, "server already started"};
+  try {
+    db_ = std::make_unique<Db>(options_.db_path);
+    createSchema(*db_);
+  } catch (const std::exception& e) {
+    return Error{ErrorCode::kInternalError, e.what()};
+  }
+  pool_ = std::make_unique<asio::thread_pool>(std::max(1, options_.workers));
+  work_.emplace(asio::make_work_guard(io_));
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    try {
+      recover();
+    } catch (const std::exception& e) {
+      return Error{ErrorCode::kInternalError, std::string("recovery failed: ") + e.what()};
+    }
+  }
+  boost::system::error_code ec;
+  const auto address = asio::ip::make_address(options_.host, ec);
+  if (ec) return Error{ErrorCode::kConnectFailed, "bad address " + options_.host};
+  auto listener = protocol::Listener::create(
+      io_, protocol::tcp::endpoint(address, options_.port), options_.session,
+      [this](const protocol::tcp::endpoint&) -> std::shared_ptr<protocol::SessionHandler> {
+        if (stopping_.load()) return nullptr;
+        auto h = std::make_shared<ConnHandler>(*this);
+        std::lock_guard<std::mutex> lock(mu_);
+        conns_.insert(h);
+        return h;
+      });
+  if (!listener) return listener.error();
+  listener_ = listener.value();
+  port_ = listener_->localEndpoint().port();
+  listener_->start();
+  poll_timer_ = std::make_unique<asio::steady_timer>(io_);
+  auto schedule = std::make_shared<std::function<void()>>();
+  *schedule = [this, schedule] {
+    poll_timer_->expires_after(options_.db_poll);
+    poll_timer_->async_wait([this, schedule](const boost::system::error_code& e) {
+      if (e || stopping_.load()) return;
+      asio::post(*pool_, [this, schedule] {
+        {
+          std::lock_guard<std::mutex> lock(mu_);
+          try {
+            pickUpScheduled();
+          } catch (const std::exception& ex) {
+            spdlog::error("picking up scheduled matches: {}", ex.what());
+          }
+        }
+        asio::post(io_, *schedule);
+      });
+    });
+  };
+  asio::post(io_, *schedule);
+  io_thread_ = std::thread([this] { io_.run(); });
+  started_ = true;
+  spdlog::info("ghostball-server listening on {}:{} (db {})", options_.host, port_,
+               options_.db_path);
+  return std::nullopt;
+}
+
+void Server::stop() {
+  if (!started_ || stopping_.exchange(true)) return;
+  if (listener_) listener_->stop();
+  std::vector<std::shared_ptr<protocol::Session>> sessions;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& c : conns_)
+      if (auto s = c->session()) sessions.push_back(std::move(s));
+  }
+  for (auto& s : sessions)
+    s->closeWithError(Error{ErrorCode::kShuttingDown, "server stopping; reconnect later"});
+  pool_->join();
+  asio::post(io_, [this] {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (poll_timer_) poll_timer_->cancel();
+    for (auto& [id, g] : games_)
+      if (g->timer) g->timer->cancel();
+    for (auto& [id, a] : agents_)
+      for (auto& w : a.waiters) w.timer->cancel();
+  });
+  // Give the shutting_down lines a moment to flush, then stop.
+  asio::steady_timer t(io_);
+  t.expires_after(std::chrono::milliseconds(50));
+  std::promise<void> flushed;
+  t.async_wait([&](const boost::system::error_code&) { flushed.set_value(); });
+  flushed.get_future().wait_for(std::chrono::seconds(2));
+  work_.reset();
+  io_.stop();
+  if (io_thread_.joinable()) io_thread_.join();
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    games_.clear();
+    agents_.clear();
+    conns_.clear();
+  }
+  listener_.reset();
+  poll_timer_.reset();
+  db_.reset();
+  spdlog::info("ghostball-server stopped");
+}
+
+std::size_t Server::activeGames() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return games_.size();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Matches and games (mu_ held)
+
+void Server::recover() {
+  auto m = db_->prepare("SELECT id FROM matches WHERE status='running' ORDER BY id");
+  std::vector<std::int64_t> running;
+  while (m.step()) running.push_back(m.integer(0));
+  for (auto id : running) startMatch(id);
+  pickUpScheduled();
+}
+
+void Server::pickUpScheduled() {
+  std::vector<std::int64_t> ids;
+  {
+    auto s = db_->prepare("SELECT id FROM matches WHERE status='scheduled' ORDER BY id");
+    while (s.step()) ids.push_back(s.integer(0));
+  }
+  for (auto id : ids) startMatch(id);
+}
+
+// Loads a scheduled or running match and makes sure its current game is in play.
+void Server::startMatch(std::int64_t match_id) {
+  if (matches_.count(match_id)) return;
+  auto s = db_->prepare(
+      "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, seed, status, "
+      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
+      "FROM matches m WHERE id=?1");
+  s.args(match_id);
+  if (!s.step()) return;
+  MatchRt m;
+  m.id = match_id;
+  m.agent[0] = s.integer(0);
+  m.agent[1] = s.integer(1);
+  m.games = static_cast<int>(s.integer(2));
+  m.ruleset = rulesetFromName(s.text(3)).value_or(rules::Ruleset::kFastFiz);
+  auto n1 = physics::parseNoise(s.text(4));
+  auto n2 = physics::parseNoise(s.text(5));
+  m.noise[0] = n1 ? n1.value() : physics::Noise::none();
+  m.noise[1] = n2 ? n2.value() : physics::Noise::none();
+  m.clock = s.real(6);
+  m.mode = matchModeFromName(s.text(7)).value_or(MatchMode::kNormal);
+  m.seed = static_cast<std::uint64_t>(s.integer(8));
+  const std::string status = s.text(9);
+  m.games_done = static_cast<int>(s.integer(10));
+  s.run();
+
+  Db::Tx tx(*db_);
+  if (status == "scheduled") {
+    db_->prepare("UPDATE matches SET status='running' WHERE id=?1").args(match_id).run();
+    spdlog::info("match {} start: agent {} vs agent {}, {} games, {} rules, clock {} s, {}",
+                 match_id, m.agent[0], m.agent[1], m.games, rulesetName(m.ruleset), m.clock,
+                 matchModeName(m.mode));
+  }
+  auto& mref = matches_[match_id] = m;
+  // An unfinished game resumes from its last recorded state, with the recorded clocks.
+  auto g = db_->prepare(
+      "SELECT g.id, g.game_no, g.player1, g.player2, st.id, st.seq, st.state_json "
+      "FROM games g JOIN states st ON st.game_id=g.id "
+      "WHERE g.match_id=?1 AND g.status='playing' "
+      "AND st.seq=(SELECT MAX(seq) FROM states WHERE game_id=g.id)");
+  g.args(match_id);
+  std::vector<std::int64_t> resumed;
+  while (g.step()) {
+    auto rt = std::make_unique<GameRt>();
+    rt->id = g.integer(0);
+    rt->match_id = match_id;
+    rt->game_no = static_cast<int>(g.integer(1));
+    rt->player[0] = g.integer(2);
+    rt->player[1] = g.integer(3);
+    rt->state_id = g.integer(4);
+    rt->seq = static_cast<int>(g.integer(5));
+    auto st = protocol::gameStateFromJson(json::parse(g.text(6)));
+    if (!st) throw std::runtime_error("game " + std::to_string(rt->id) + ": bad recorded state");
+    rt->state = st.value();
+    rt->pending_since = Clock::now();
+    spdlog::info("game {} resumed at state {} (clocks {} / {})", rt->id, rt->state_id,
+                 rt->state.time_left, rt->state.time_left_opp);
+    resumed.push_back(rt->id);
+    games_[rt->id] = std::move(rt);
+  }
+  g.run();
+  std::vector<std::int64_t> fresh;
+  if (resumed.empty()) {
+    if (mref.games_done < mref.games) {
+      startGame(mref);
+    } else {
+      db_->prepare("UPDATE matches SET status='finished', finished_at=?2 WHERE id=?1")
+          .args(match_id, nowEpoch())
+          .run();
+      matches_.erase(match_id);
+    }
+  }
+  tx.commit();
+  for (auto& [id, game] : games_)
+    if (game->match_id == match_id) announce(*game);
+}
+
+void Server::startGame(MatchRt& m) {
+  const int game_no = m.games_done;
+  const bool agent1_breaks = m.mode == MatchMode::kWinOffBreak || game_no % 2 == 0;
+  auto g = std::make_unique<GameRt>();
+  g->match_id = m.id;
+  g->game_no = game_no;
+  g->player[0] = agent1_breaks ? m.agent[0] : m.agent[1];
+  g->player[1] = agent1_breaks ? m.agent[1] : m.agent[0];
+  physics::Rng rng(mixSeed(m.seed, std::uint64_t(game_no), 0, 0, kRackSalt));
+  g->state = rules::rackedState(rules::GameType::kEightBall, rng);
+  g->state.time_left = g->state.time_left_opp = m.clock;
+  db_->prepare(
+         "INSERT INTO games(match_id, game_no, player1, player2, status, started_at) "
+         "VALUES(?1, ?2, ?3, ?4, 'playing', ?5)")
+      .args(m.id, game_no, g->player[0], g->player[1], nowEpoch())
+      .run();
+  g->id = db_->lastInsertId();
+  g->seq = 0;
+  recordState(*g);
+  spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}", g->id, m.id,
+               game_no + 1, m.games, g->player[0], g->player[1]);
+  games_[g->id] = std::move(g);
+}
+
+void Server::recordState(GameRt& g) {
+  const bool terminal = rules::isTerminal(g.state);
+  db_->prepare(
+         "INSERT INTO states(game_id, seq, agent_id, state_info, state_json, time_left, "
+         "time_left_opp, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")
+      .args(g.id, g.seq, terminal ? std::optional<std::int64_t>() : g.toMove(),
+            rules::formatGameState(g.state), protocol::gameStateToJson(g.state).dump(),
+            g.state.time_left, g.state.time_left_opp, nowEpoch())
+      .run();
+  g.state_id = db_->lastInsertId();
+  g.handed_out = false;
+  g.pending_since = Clock::now();
+  g.attempts = 0;
+}
+
+// Ends a game (within the caller's transaction), starts the match's next one if any. `g` is
+// destroyed; returns the id of the next game (0: none) for announce() after the commit.
+void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, int reason) {
+  db_->prepare(
+         "UPDATE games SET status='finished', winner=?2, end_reason=?3, ended_at=?4 WHERE id=?1")
+      .args(g.id, winner, reason, nowEpoch())
+      .run();
+  spdlog::info("game {} end: winner {}, end reason {}", g.id,
+               winner ? std::to_string(*winner) : std::string("none"), reason);
+  notifyEnded(g, winner, reason);
+  if (g.timer) g.timer->cancel();
+  const auto match_id = g.match_id;
+  games_.erase(g.id);  // g is gone
+  auto it = matches_.find(match_id);
+  if (it == matches_.end()) return;
+  MatchRt& m = it->second;
+  ++m.games_done;
+  if (m.games_done < m.games) {
+    startGame(m);
+  } else {
+    db_->prepare("UPDATE matches SET status='finished', finished_at=?2 WHERE id=?1")
+        .args(match_id, nowEpoch())
+        .run();
+    spdlog::info("match {} end: {} games played", match_id, m.games_done);
+    matches_.erase(it);
+  }
+}
+
+void Server::notifyEnded(const GameRt& g, std::optional<std::int64_t> winner, int reason) {
+  for (const auto player : g.player) {
+    auto a = agents_.find(player);
+    if (a == agents_.end()) continue;
+    for (auto* c : a->second.conns)
+      c->send(protocol::GameEnded{g.id, winner && *winner == player, reason});
+  }
+}
+
+const physics::Noise& Server::noiseFor(const GameRt& g) const {
+  const MatchRt& m = matches_.at(g.match_id);
+  return g.toMove() == m.agent[0] ? m.noise[0] : m.noise[1];
+}
+
+protocol::PendingShot Server::handOut(GameRt& g) {
+  if (!g.handed_out) {
+    g.handed_out = true;
+    g.handed_at = Clock::now();
+    armTimer(g);
+  }
+  protocol::PendingShot p;
+  p.game_id = g.id;
+  p.state_id = g.state_id;
+  p.state_info = rules::formatGameState(g.state);
+  p.noise_info = physics::formatNoise(noiseFor(g));
+  p.state = g.state;
+  const double elapsed = secondsSince(g.handed_at);
+  p.clocks.time_left = g.state.time_left != 0.0 ? g.state.time_left - elapsed : 0.0;
+  p.clocks.time_left_opp = g.state.time_left_opp;
+  return p;
+}
+
+Server::GameRt* Server::pendingFor(std::int64_t agent_id) {
+  GameRt* best = nullptr;
+  for (auto& [id, g] : games_) {
+    if (g->in_flight || g->toMove() != agent_id || rules::isTerminal(g->state)) continue;
+    // A state already handed out first (its clock runs), then the oldest.
+    if (best == nullptr || (g->handed_out && !best->handed_out) ||
+        (g->handed_out == best->handed_out && g->pending_since < best->pending_since))
+      best = g.get();
+  }
+  return best;
+}
+
+void Server::announce(GameRt& g) {
+  armTimer(g);
+  auto& a = agents_[g.toMove()];
+  while (!a.waiters.empty()) {
+    Waiter w = std::move(a.waiters.front());
+    a.waiters.erase(a.waiters.begin());
+    w.timer->cancel();
+    auto conn = w.conn.lock();
+    if (!conn || !conn->session()) continue;
+    conn->long_poll_ = false;
+    conn->send(protocol::GetShotResult{w.request_id, handOut(g)});
+    return;
+  }
+  for (auto* c : a.conns) c->send(protocol::YourTurn{g.id, g.state_id});
+}
+
+void Server::armTimer(GameRt& g) {
+  if (!g.timer) g.timer = std::make_unique<asio::steady_timer>(io_);
+  const double clock = g.state.time_left;
+  Clock::time_point at;
+  if (g.handed_out) {
+    if (clock == 0.0) {
+      g.timer->cancel();
+      return;
+    }
+    at = g.handed_at + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(std::max(0.0, clock) + 0.02));
+  } else {
+    at = g.pending_since +
+         std::chrono::duration_cast<Clock::duration>(
+             std::chrono::duration<double>(std::max(0.0, clock))) +
+         options_.unclaimed_grace;
+  }
+  g.timer->expires_at(at);
+  g.timer->async_wait([this, gid = g.id, sid = g.state_id](const boost::system::error_code& e) {
+    if (e || stopping_.load()) return;
+    asio::post(*pool_, [this, gid, sid] { onDeadline(gid, sid); });
+  });
+}
+
+void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = games_.find(game_id);
+  if (it == games_.end()) return;
+  GameRt& g = *it->second;
+  if (g.state_id != state_id || g.in_flight) return;  // moved on, or the submission decides
+  const auto loser = g.toMove();
+  const auto winner = loser == g.player[0] ? g.player[1] : g.player[0];
+  int reason = 0;
+  if (g.handed_out && g.state.time_left != 0.0 && secondsSince(g.handed_at) > g.state.time_left)
+    reason = 3;
+  else if (!g.handed_out &&
+           Clock::now() >= g.pending_since + options_.unclaimed_grace +
+                               std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(std::max(0.0, g.state.time_left))))
+    reason = 4;
+  if (reason == 0) {
+    armTimer(g);
+    return;
+  }
+  spdlog::info("game {} state {}: agent {} {}", game_id, state_id, loser,
+               reason == 3 ? "lost on time" : "never collected its state (crashed)");
+  try {
+    Db::Tx tx(*db_);
+    const auto next_match = g.match_id;
+    endGame(g, winner, reason);
+    tx.commit();
+    for (auto& [id, game] : games_)
+      if (game->match_id == next_match && game->seq == 0 && !game->handed_out) announce(*game);
+  } catch (const std::exception& e) {
+    spdlog::error("game {}: recording a timeout failed: {}", game_id, e.what());
+  }
+}
+
+void Server::dropConn(ConnHandler* conn, std::int64_t agent_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (agent_id != 0) {
+    auto a = agents_.find(agent_id);
+    if (a != agents_.end()) {
+      a->second.conns.erase(conn);
+      auto& w = a->second.waiters;
+      for (auto& x : w)
+        if (x.conn.lock().get() == conn) x.timer->cancel();
+      w.erase(std::remove_if(w.begin(), w.end(),
+                             [&](const Waiter& x) {
+                               auto c = x.conn.lock();
+                               return !c || c.get() == conn;
+                             }),
+              w.end());
+    }
+  }
+  for (auto it = conns_.begin(); it != conns_.end(); ++it) {
+    if (it->get() == conn) {
+      conns_.erase(it);
+      break;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Requests
+
+void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
+  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req)] {
+    try {
+      std::optional<std::int64_t> id;
+      std::optional<std::string> hash;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        auto s = db_->prepare("SELECT id, pwhash FROM agents WHERE name=?1 AND config=?2");
+        s.args(req.name, req.config);
+        if (s.step()) {
+          id = s.integer(0);
+          if (!s.isNull(1)) hash = s.text(1);
+        }
+      }
+      if (hash) {
+        if (!verifyPassword(*hash, req.password)) {
+          conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
+          return;
+        }
+      } else {
+        const std::string h = hashPassword(req.password, options_.kdf);
+        std::lock_guard<std::mutex> lock(mu_);
+        if (id) {
+          db_->prepare("UPDATE agents SET pwhash=?2, owner=?3 WHERE id=?1 AND pwhash IS NULL")
+              .args(*id, h, req.owner)
+              .run();
+        } else {
+          db_->prepare(
+                 "INSERT OR IGNORE INTO agents(name, config, owner, pwhash, created_at) "
+                 "VALUES(?1, ?2, ?3, ?4, ?5)")
+              .args(req.name, req.config, req.owner, h, nowEpoch())
+              .run();
+        }
+        // Whoever won a race to set the password, this one must match it.
+        auto s = db_->prepare("SELECT id, pwhash FROM agents WHERE name=?1 AND config=?2");
+        s.args(req.name, req.config);
+        if (!s.step()) throw std::runtime_error("agent vanished");
+        id = s.integer(0);
+        if (s.text(1) != h) hash = s.text(1);
+      }
+      if (hash && !verifyPassword(*hash, req.password)) {
+        conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
+        return;
+      }
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        const auto old = conn->agent_id_.load();
+        if (old != 0 && old != *id) agents_[old].conns.erase(conn.get());
+        conn->agent_id_ = *id;
+        if (conn->session()) agents_[*id].conns.insert(conn.get());
+      }
+      spdlog::info("agent {} '{}' registered from {}", *id, req.name, conn->remote_);
+      conn->send(protocol::RegisterAgentResult{req.id, *id});
+    } catch (const std::exception& e) {
+      spdlog::error("register_agent: {}", e.what());
+      conn->reject(req.id, ErrorCode::kInternalError, e.what());
+    }
+  });
+}
+
+void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (conn->long_poll_) {
+    conn->reject(req.id, ErrorCode::kBusy, "a get_shot is already waiting on this connection");
+    return;
+  }
+  const auto agent = conn->agent_id_.load();
+  if (GameRt* g = pendingFor(agent)) {
+    conn->send(protocol::GetShotResult{req.id, handOut(*g)});
+    return;
+  }
+  if (req.wait_ms <= 0 || stopping_.load()) {
+    conn->send(protocol::GetShotResult{req.id, std::nullopt});
+    return;
+  }
+  const auto wait = std::min(std::chrono::milliseconds(req.wait_ms), options_.max_long_poll);
+  auto timer = std::make_shared<asio::steady_timer>(io_, wait);
+  conn->long_poll_ = true;
+  agents_[agent].waiters.push_back(Waiter{conn, req.id, timer});
+  timer->async_wait([this, weak = std::weak_ptr<ConnHandler>(conn), agent,
+                     rid = req.id](const boost::system::error_code& e) {
+    if (e) return;
+    std::lock_guard<std::mutex> lock2(mu_);
+    auto c = weak.lock();
+    auto a = agents_.find(agent);
+    if (!c || a == agents_.end()) return;
+    auto& w = a->second.waiters;
+    auto it = std::find_if(w.begin(), w.end(), [&](const Waiter& x) {
+      return x.request_id == rid && x.conn.lock() == c;
+    });
+    if (it == w.end()) return;
+    w.erase(it);
+    c->long_poll_ = false;
+    c->send(protocol::GetShotResult{rid, std::nullopt});
+  });
+}
+
+void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req) {
+  const auto agent = conn->agent_id_.load();
+  double time_spent = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = games_.find(req.game_id);
+    if (it == games_.end()) {
+      // A finished game of this agent's is terminal; anything else does not exist for it.
+      try {
+        auto s = db_->prepare("SELECT player1, player2 FROM games WHERE id=?1");
+        s.args(req.game_id);
+        if (s.step()) {
+          if (s.integer(0) == agent || s.integer(1) == agent)
+            conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+          else
+            conn->reject(req.id, ErrorCode::kNotYourGame,
+                         "game " + std::to_string(req.game_id) + " is not agent " +
+                             std::to_string(agent) + "'s");
+          return;
+        }
+      } catch (const std::exception& e) {
+        conn->reject(req.id, ErrorCode::kInternalError, e.what());
+        return;
+      }
+      conn->reject(req.id, ErrorCode::kNoSuchShot, "No such shot!");
+      return;
+    }
+    GameRt& g = *it->second;
+    if (g.player[0] != agent && g.player[1] != agent) {
+      conn->reject(
+          req.id, ErrorCode::kNotYourGame,
+          "game " + std::to_string(g.id) + " is not agent " + std::to_string(agent) + "'s");
+      return;
+    }
+    if (req.state_id != g.state_id) {
+      conn->reject(req.id, ErrorCode::kStaleState,
+                   "state " + std::to_string(req.state_id) + " is not the pending state of game " +
+                       std::to_string(g.id));
+      return;
+    }
+    if (g.toMove() != agent) {
+      conn->reject(
+          req.id, ErrorCode::kNotYourGame,
+          "game " + std::to_string(g.id) + " is not waiting for agent " + std::to_string(agent));
+      return;
+    }
+    if (rules::isTerminal(g.state)) {
+      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+      return;
+    }
+    if (g.in_flight) {
+      conn->reject(req.id, ErrorCode::kBusy, "a submission for this state is being played");
+      return;
+    }
+    if (!g.handed_out) handOut(g);  // submitted without asking: the clock starts now
+    time_spent = secondsSince(g.handed_at);
+    g.in_flight = true;
+  }
+  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req), agent, time_spent] {
+    finishSubmit(conn, req, agent, time_spent);
+  });
+}
+
+void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
+                          std::int64_t agent_id, double time_spent) {
+  thread_local physics::Simulator sim;
+  rules::GameState state;
+  physics::Noise noise;
+  rules::Ruleset ruleset{};
+  MatchMode mode{};
+  std::uint64_t seed = 0;
+  int game_no = 0, seq = 0, attempt = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = games_.find(req.game_id);
+    if (it == games_.end()) {  // cannot happen while in_flight; be safe
+      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+      return;
+    }
+    GameRt& g = *it->second;
+    const MatchRt& m = matches_.at(g.match_id);
+    state = g.state;
+    noise = noiseFor(g);
+    ruleset = m.ruleset;
+    mode = m.mode;
+    seed = m.seed;
+    game_no = g.game_no;
+    seq = g.seq;
+    attempt = g.attempts++;
+  }
+
+  rules::GameShot shot = req.shot;
+  shot.time_spent = time_spent;
+  const bool concede = shot.decision == rules::Decision::kConcede;
+  const bool shot_required = rules::isShotRequired(state);
+  rules::GameShot executed = shot;
+  if (shot_required && !concede) {
+    physics::Rng nrng(mixSeed(seed, std::uint64_t(game_no), std::uint64_t(seq),
+                              std::uint64_t(attempt), kNoiseSalt));
+    noise.apply(executed.params, nrng);
+  }
+
+  // The rules in stages (as rules::executeShot), keeping the physics summary for the records.
+  rules::ShotReport report;
+  std::optional<physics::ShotSummary> summary;
+  rules::GameState after = state;
+  if (!concede) {
+    physics::Rng rrng(mixSeed(seed, std::uint64_t(game_no), std::uint64_t(seq),
+                              std::uint64_t(attempt), kRulesSalt));
+    report = rules::prepareShot(after, executed, ruleset, rrng);
+    if (report.needs_physics) {
+      physics::TableState table = after.table;
+      const physics::ShotOutcome out = sim.simulate(table, executed.params);
+      report.physics_executed = true;
+      report.physics_error = out.error;
+      if (!out.ok()) {
+        report.result = rules::ShotResult::kShotImpossible;
+      } else {
+        summary = out.summary;
+        report.verdict = rules::judgeShot(after, executed, out.summary, table, ruleset);
+        report.error = rules::applyVerdict(after, report.verdict, table, &rrng);
+        report.result = report.verdict.result;
+      }
+    }
+  }
+
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = games_.find(req.game_id);
+  if (it == games_.end()) {
+    conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+    return;
+  }
+  GameRt& g = *it->second;
+  g.in_flight = false;
+  const std::int64_t opponent = agent_id == g.player[0] ? g.player[1] : g.player[0];
+  const char* result = concede                                    ? "concede"
+                       : report.error != rules::RulesError::kNone ? "rules_error"
+                                                                  : resultName(report.result);
+  try {
+    Db::Tx tx(*db_);
+    const bool ran = shot_required && !concede;
+    db_->prepare(
+           "INSERT INTO shots(game_id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, "
+           "nphi, nv, cue_x, cue_y, ball, pocket, decision, time_spent_client, time_spent, result, "
+           "foul, summary, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+           "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)")
+        .args(g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
+              shot.params.phi, shot.params.v,
+              ran ? std::optional<double>(executed.params.a) : std::nullopt,
+              ran ? std::optional<double>(executed.params.b) : std::nullopt,
+              ran ? std::optional<double>(executed.params.theta) : std::nullopt,
+              ran ? std::optional<double>(executed.params.phi) : std::nullopt,
+              ran ? std::optional<double>(executed.params.v) : std::nullopt, shot.cue_x, shot.cue_y,
+              int(shot.ball), int(shot.pocket), int(shot.decision), req.shot.time_spent, time_spent,
+              result, report.verdict.foul ? 1 : 0,
+              summary ? std::optional<std::string>(summaryJson(*summary).dump()) : std::nullopt,
+              nowEpoch())
+        .run();
+    spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, result,
+                 report.verdict.foul ? ", foul" : "", time_spent);
+
+    const auto match_id = g.match_id;
+    std::int64_t announce_game = 0;  // the game whose new state is pending after the commit
+    protocol::SubmitStatus status = protocol::SubmitStatus::kAccepted;
+    std::optional<Error> error;
+    if (concede) {
+      endGame(g, opponent, 8);
+    } else if (report.error != rules::RulesError::kNone) {
+      error = Error{ErrorCode::kInternalError, "the rules could not complete the shot"};
+    } else {
+      switch (report.result) {
+        case rules::ShotResult::kBadParams:
+          error = Error{ErrorCode::kBadShotParams, "Bad shot information received!"};
+          break;
+        case rules::ShotResult::kShotImpossible:
+          status = protocol::SubmitStatus::kShotImpossibleResubmit;
+          break;
+        case rules::ShotResult::kTimeout:
+          status = protocol::SubmitStatus::kTimeExpired;
+          endGame(g, opponent, 3);
+          break;
+        case rules::ShotResult::kOk:
+        case rules::ShotResult::kOkLostTurn: {
+          const bool lost_turn = report.result == rules::ShotResult::kOkLostTurn;
+          g.state = after;
+          ++g.seq;
+          recordState(g);
+          if (rules::isTerminal(g.state)) {
+            // The current player of a TT_WIN state is the winner.
+            endGame(g, g.toMove(), lost_turn ? 2 : 1);
+          } else if (mode == MatchMode::kWinOffBreak && lost_turn) {
+            endGame(g, std::nullopt, 7);
+          } else {
+            announce_game = g.id;
+          }
+          break;
+        }
+      }
+    }
+    tx.commit();
+    if (announce_game != 0) {
+      announce(*games_.at(announce_game));
+    } else {
+      // A game just ended: the match's next game (if any) is pending now.
+      for (auto& [id, game] : games_)
+        if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
+    }
+    if (error)
+      conn->reject(protocol::ErrorResponse{req.id, *error});
+    else
+      conn->send(protocol::SubmitShotResult{req.id, status});
+  } catch (const std::exception& e) {
+    spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
+    conn->reject(req.id, ErrorCode::kInternalError, "database failure");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Administration
+
+protocol::Result<json> Server::admin(const std::string& command, const json& args) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!db_) return Error{ErrorCode::kShuttingDown, "server not running"};
+  try {
+    return adminLocked(command, args);
+  } catch (const AdminError& e) {
+    return e.error;
+  } catch (const std::invalid_argument& e) {
+    return Error{ErrorCode::kBadRequest, std::string(command) + ": " + e.what()};
+  } catch (const std::exception& e) {
+    return Error{ErrorCode::kInternalError, e.what()};
+  }
+}
+
+json Server::adminLocked(const std::string& command, const json& args) {
+  auto optId = [&](const char* k) -> std::optional<std::int64_t> {
+    if (!args.contains(k)) return std::nullopt;
+    if (!args.at(k).is_number_integer()) throw std::invalid_argument(std::string(k) + ": an id");
+    return args.at(k).get<std::int64_t>();
+  };
+  if (command == "create_match") {
+    const auto id = createMatch(*db_, matchSpecFromJson(args));
+    startMatch(id);
+    return {{"match_id", id}};
+  }
+  if (command == "create_tournament") {
+    json rest = args;
+    std::string name = "tournament";
+    if (rest.contains("name")) {
+      if (!rest["name"].is_string()) throw std::invalid_argument("name: a string");
+      name = rest["name"].get<std::string>();
+      rest.erase("name");
+    }
+    if (!rest.contains("agents") || !rest["agents"].is_array())
+      throw std::invalid_argument("agents: a list of agent names");
+    std::vector<std::string> agents;
+    for (const auto& a : rest["agents"]) {
+      if (!a.is_string()) throw std::invalid_argument("agents: a list of agent names");
+      agents.push_back(a.get<std::string>());
+    }
+    rest.erase("agents");
+    rest["agents"] = json::array({"_a", "_b"});
+    const auto id = createTournament(*db_, name, agents, matchSpecFromJson(rest));
+    pickUpScheduled();
+    return {{"tournament_id", id}};
+  }
+  if (command == "results") return results(*db_, optId("match_id"), optId("tournament_id"));
+  if (command == "export_game") {
+    const auto id = optId("game_id");
+    if (!id) throw std::invalid_argument("game_id is required");
+    auto g = exportGame(*db_, *id);
+    if (!g) adminFail(ErrorCode::kNotFound, "no game " + std::to_string(*id));
+    return *g;
+  }
+  if (command == "match_status") {
+    const auto id = optId("match_id");
+    if (!id) throw std::invalid_argument("match_id is required");
+    auto s = db_->prepare("SELECT status, games FROM matches WHERE id=?1");
+    s.args(*id);
+    if (!s.step()) adminFail(ErrorCode::kNotFound, "no match " + std::to_string(*id));
+    json out{{"match_id", *id}, {"status", s.text(0)}, {"games", s.integer(1)}};
+    s.run();
+    json games = json::array();
+    auto g = db_->prepare(
+        "SELECT id, game_no, status, winner, end_reason FROM games WHERE match_id=?1 ORDER BY "
+        "game_no");
+    g.args(*id);
+    int done = 0;
+    while (g.step()) {
+      done += g.text(2) == "finished" ? 1 : 0;
+      games.push_back({{"game_id", g.integer(0)},
+                       {"game_no", g.integer(1)},
+                       {"status", g.text(2)},
+                       {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
+                       {"end_reason", g.isNull(4) ? json(nullptr) : json(g.integer(4))}});
+    }
+    out["games_done"] = done;
+    out["game_list"] = games;
+    return out;
+  }
+  if (command == "list_agents") {
+    json out = json::array();
+    auto s = db_->prepare("SELECT id, name, config, owner FROM agents ORDER BY id");
+    while (s.step())
+      out.push_back({{"agent_id", s.integer(0)},
+                     {"name", s.text(1)},
+                     {"config", s.text(2)},
+                     {"owner", s.text(3)}});
+    return out;
+  }
+  adminFail(ErrorCode::kUnknownCommand, "no admin command '" + command + "'");
+}
+
+}  // namespace ghostball::server

@@ -1,0 +1,172 @@
+// The reference server (issue 4): FastFiz's tournament server (spec §14) over the protocol of
+// protocol/. One io_context thread carries the network (Listener, one Session + ConnHandler per
+// connection); a worker pool runs everything slow — password hashing, simulations, database
+// transactions — so neither a simulation nor a disk write blocks the network.
+//
+// Game model, as FastFiz's server:
+//  * a match is N games between two agents; game k is broken by agent1 when k is even, agent2
+//    when odd (win_off_break: agent1 breaks every game, and any lost turn ends the game, end
+//    reason 7, no winner: the thesis's off-break test against a partner that never shoots);
+//  * every pending state has a global state id; get_shot hands it out and stamps the time; the
+//    clock runs from that moment, and submit_shot charges the server's measurement (the
+//    client's time_spent is recorded only);
+//  * noise (the current player's, seeded per match, game, state and attempt) is applied only
+//    when the state requires a shot; intended and executed parameters are both recorded;
+//  * SR_SHOT_IMPOSSIBLE: nothing is kept, the same state stays pending, the clock runs on;
+//    SR_BAD_PARAMS: bad_shot_params, likewise; SR_TIMEOUT or a deadline timer: loss on time
+//    (reason 3); a concession ends the game at once (reason 8); a state nobody collects within
+//    its clock + unclaimed_grace: the agent's loss as crashed (reason 4);
+//  * every transition is one SQLite transaction, so after kill -9 a restart on the same file
+//    resumes every unfinished game from its last recorded state with the recorded clocks.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <nlohmann/json.hpp>
+
+#include "protocol/errors.h"
+#include "protocol/listener.h"
+#include "protocol/messages.h"
+#include "rules/game_state.h"
+#include "server-sim/db.h"
+#include "server-sim/password.h"
+#include "server-sim/records.h"
+
+namespace ghostball::server {
+
+namespace asio = boost::asio;
+using Clock = std::chrono::steady_clock;
+
+struct ServerOptions {
+  std::string db_path = "ghostball.db";
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 4590;  // 0: any free port (see Server::port())
+  int workers = 2;
+  protocol::SessionOptions session{};
+  bool allow_admin = true;                               // accept admin requests on the protocol
+  std::chrono::milliseconds max_long_poll{60'000};       // the server's cap on wait_ms
+  std::chrono::milliseconds unclaimed_grace{3'600'000};  // FastFiz's 1 h before "crashed"
+  std::chrono::milliseconds db_poll{250};  // how often scheduled matches are picked up
+  KdfCost kdf = KdfCost::interactive();
+};
+
+class Server {
+ public:
+  explicit Server(ServerOptions options);
+  ~Server();  // stop()
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  // Opens the database (schema, recovery), binds, starts the threads. connect_failed if the
+  // address cannot be bound, internal_error for a database failure.
+  std::optional<protocol::Error> start();
+  // Stops listening, tells connected clients (shutting_down), joins the threads. Idempotent.
+  void stop();
+
+  std::uint16_t port() const { return port_; }
+
+  // Administration (thread-safe, synchronous): create_match, create_tournament, results,
+  // export_game, match_status, list_agents. The same commands the protocol's admin message runs.
+  protocol::Result<nlohmann::json> admin(const std::string& command, const nlohmann::json& args);
+
+  // For tests: the number of games currently being played, and of finished matches.
+  std::size_t activeGames();
+
+ private:
+  class ConnHandler;
+  friend class ConnHandler;
+  struct Waiter {
+    std::weak_ptr<ConnHandler> conn;
+    protocol::RequestId request_id;
+    std::shared_ptr<asio::steady_timer> timer;
+  };
+  struct AgentRt {
+    std::set<ConnHandler*> conns;  // registered connections (for notices)
+    std::vector<Waiter> waiters;   // long polls, oldest first
+  };
+  struct MatchRt {
+    std::int64_t id = 0;
+    std::int64_t agent[2] = {0, 0};  // agent1, agent2
+    int games = 0;
+    int games_done = 0;
+    rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
+    physics::Noise noise[2];  // agent1's, agent2's
+    double clock = 0.0;
+    MatchMode mode = MatchMode::kNormal;
+    std::uint64_t seed = 0;
+  };
+  struct GameRt {
+    std::int64_t id = 0;
+    std::int64_t match_id = 0;
+    int game_no = 0;
+    std::int64_t player[2] = {0, 0};  // player[0] broke ("player A")
+    rules::GameState state;
+    std::int64_t state_id = 0;
+    int seq = 0;
+    int attempts = 0;  // submissions on this state (seeds the noise)
+    int shots_by_player2 = 0;
+    bool handed_out = false;
+    Clock::time_point handed_at{};
+    Clock::time_point pending_since{};
+    bool in_flight = false;  // a submission is being simulated
+    std::unique_ptr<asio::steady_timer> timer;
+    std::int64_t toMove() const { return state.cur_player_started ? player[0] : player[1]; }
+  };
+
+  // Everything below runs with mu_ held.
+  void recover();
+  void pickUpScheduled();
+  void startMatch(std::int64_t match_id);
+  void startGame(MatchRt& m);                                               // within a transaction
+  void recordState(GameRt& g);                                              // within a transaction
+  void endGame(GameRt& g, std::optional<std::int64_t> winner, int reason);  // within a tx
+  void announce(GameRt& g);  // after commit: long polls, your_turn, the deadline timer
+  void armTimer(GameRt& g);
+  void onDeadline(std::int64_t game_id, std::int64_t state_id);
+  protocol::PendingShot handOut(GameRt& g);
+  GameRt* pendingFor(std::int64_t agent_id);
+  const physics::Noise& noiseFor(const GameRt& g) const;
+  void notifyEnded(const GameRt& g, std::optional<std::int64_t> winner, int reason);
+  void dropConn(ConnHandler* conn, std::int64_t agent_id);
+  nlohmann::json adminLocked(const std::string& command, const nlohmann::json& args);
+
+  // Request handling (called from a connection's strand).
+  void handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req);
+  void handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req);
+  void handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req);
+  void finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
+                    std::int64_t agent_id, double time_spent);
+
+  ServerOptions options_;
+  asio::io_context io_;
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work_;
+  std::unique_ptr<asio::thread_pool> pool_;
+  std::thread io_thread_;
+  std::shared_ptr<protocol::Listener> listener_;
+  std::unique_ptr<asio::steady_timer> poll_timer_;
+  std::uint16_t port_ = 0;
+  bool started_ = false;
+  std::atomic<bool> stopping_{false};
+
+  std::mutex mu_;
+  std::unique_ptr<Db> db_;
+  std::map<std::int64_t, AgentRt> agents_;
+  std::map<std::int64_t, MatchRt> matches_;
+  std::map<std::int64_t, std::unique_ptr<GameRt>> games_;  // games being played
+  std::set<std::shared_ptr<ConnHandler>> conns_;
+};
+
+}  // namespace ghostball::server

@@ -1,0 +1,75 @@
+// End to end over real loopback TCP: `ghostball match` starts a ghostball-server process and two
+// ghostball-agent processes, which play a full game; the match must finish with exit status 0,
+// a line for the game and the results table.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string output;
+};
+
+Run run(const std::string& command) {
+  Run r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
+    r.output.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+bool serverBuilt() {
+  const std::filesystem::path cli(GHOSTBALL_CLI_BIN);
+  return std::filesystem::exists(cli.parent_path().parent_path() / "server-sim" /
+                                 "ghostball-server");
+}
+
+}  // namespace
+
+TEST_CASE("a full game between two agent processes and a server process", "[agent][e2e]") {
+  if (!serverBuilt()) {
+    WARN("ghostball-server is not built; skipped");
+    return;
+  }
+  const std::filesystem::path db = std::filesystem::temp_directory_path() /
+                                   ("ghostball-e2e-" + std::to_string(::getpid()) + ".db");
+  const Run r = run(std::string(GHOSTBALL_CLI_BIN) + " match --games 1 --p1 greedy --p2 random" +
+                    " --clock 120 --timeout 120 --db " + db.string());
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("game 1/1: winner p") != std::string::npos);
+  CHECK(r.output.find("p1-greedy") != std::string::npos);
+  CHECK(r.output.find("records: " + db.string()) != std::string::npos);
+  CHECK(std::filesystem::exists(db));
+  std::error_code ec;
+  std::filesystem::remove(db, ec);
+  std::filesystem::remove(db.string() + "-wal", ec);
+  std::filesystem::remove(db.string() + "-shm", ec);
+  std::filesystem::remove_all(db.string() + ".logs", ec);
+}
+
+TEST_CASE("a match against the conceder is won by the other player every game", "[agent][e2e]") {
+  if (!serverBuilt()) {
+    WARN("ghostball-server is not built; skipped");
+    return;
+  }
+  const Run r = run(std::string(GHOSTBALL_CLI_BIN) +
+                    " match --games 2 --p1 greedy --p2 conceder --clock 60 --timeout 120");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("game 1/2: winner p1-greedy") != std::string::npos);
+  CHECK(r.output.find("game 2/2: winner p1-greedy") != std::string::npos);
+}

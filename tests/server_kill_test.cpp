@@ -1,0 +1,115 @@
+// kill -9 of a real ghostball-server process mid-match, then a restart on the same database:
+// no finished game is lost and the match completes. The agents are in-process Bots that
+// reconnect with backoff to the same port.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "server-sim/bot.h"
+#include "server-sim/db.h"
+#include "server_test_support.h"
+
+using namespace server_test;
+using namespace ghostball;
+using nlohmann::json;
+
+namespace {
+
+std::uint16_t freePort() {
+  asio::io_context io;
+  asio::ip::tcp::acceptor a(io, {asio::ip::make_address("127.0.0.1"), 0});
+  return a.local_endpoint().port();
+}
+
+pid_t spawnServer(const std::string& db, std::uint16_t port) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string p = std::to_string(port);
+    ::execl(GHOSTBALL_SERVER_EXE, GHOSTBALL_SERVER_EXE, "serve", "--db", db.c_str(), "--port",
+            p.c_str(), "--log-level", "error", "--fast-kdf", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int runAdmin(const std::vector<std::string>& args) {
+  std::string cmd = GHOSTBALL_SERVER_EXE;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  return std::system((cmd + " > /dev/null").c_str());
+}
+
+// (game id, winner) of the finished games, straight from the file.
+std::vector<std::pair<std::int64_t, std::int64_t>> finishedGames(const std::string& db) {
+  server::Db d(db);
+  auto s = d.prepare("SELECT id, IFNULL(winner, 0) FROM games WHERE status='finished' ORDER BY id");
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  while (s.step()) out.emplace_back(s.integer(0), s.integer(1));
+  return out;
+}
+
+std::string matchStatus(const std::string& db) {
+  server::Db d(db);
+  auto s = d.prepare("SELECT status FROM matches WHERE id=1");
+  return s.step() ? s.text(0) : std::string();
+}
+
+}  // namespace
+
+TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][kill]") {
+  const std::string db = tempDb("kill");
+  const int games = 12;
+  REQUIRE(runAdmin({"create-match", "--db", db, "--games", std::to_string(games), "--clock", "60",
+                    "--seed", "5", "k1", "k2"}) == 0);
+  const auto port = freePort();
+  pid_t pid = spawnServer(db, port);
+  REQUIRE(pid > 0);
+
+  IoThread io;
+  std::vector<std::shared_ptr<server::Bot>> bots;
+  for (const char* name : {"k1", "k2"}) {
+    server::BotOptions o;
+    o.port = std::to_string(port);
+    o.name = name;
+    o.seed = name[1] == '1' ? 1 : 2;
+    bots.push_back(server::Bot::create(io.io.get_executor(), o));
+    bots.back()->start();
+  }
+  // Wait until at least two games are finished, then kill the server without warning.
+  const auto until = std::chrono::steady_clock::now() + 120s;
+  std::vector<std::pair<std::int64_t, std::int64_t>> before;
+  while (std::chrono::steady_clock::now() < until) {
+    before = finishedGames(db);
+    if (before.size() >= 2) break;
+    std::this_thread::sleep_for(20ms);
+  }
+  REQUIRE(before.size() >= 2);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  const auto at_kill = finishedGames(db);
+  REQUIRE(at_kill.size() >= before.size());
+  if (at_kill.size() < static_cast<std::size_t>(games)) CHECK(matchStatus(db) == "running");
+
+  // Restart on the same file and port: the bots reconnect and the match finishes.
+  pid = spawnServer(db, port);
+  REQUIRE(pid > 0);
+  const auto until2 = std::chrono::steady_clock::now() + 180s;
+  while (std::chrono::steady_clock::now() < until2 && matchStatus(db) != "finished")
+    std::this_thread::sleep_for(50ms);
+  CHECK(matchStatus(db) == "finished");
+  const auto after = finishedGames(db);
+  CHECK(after.size() == static_cast<std::size_t>(games));
+  // No finished game lost or changed.
+  for (const auto& g : at_kill) CHECK(std::find(after.begin(), after.end(), g) != after.end());
+  for (auto& b : bots) b->stop();
+  ::kill(pid, SIGTERM);
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(runAdmin({"results", "--db", db}) == 0);
+  CHECK(runAdmin({"export-game", "--db", db, std::to_string(after.front().first)}) == 0);
+}
