@@ -23,6 +23,7 @@ add_executable(ghostball_tests
   protocol_tcp_test.cpp
   agent_players_test.cpp
   agent_e2e_test.cpp
+  agent_reconnect_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
@@ -31,6 +32,11 @@ target_link_libraries(ghostball_tests PRIVATE ghostball_protocol)
 target_link_libraries(ghostball_tests PRIVATE ghostball_agent)
 # The end-to-end agent test runs `ghostball match` (a server and two agent processes).
 target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_CLI_BIN="$<TARGET_FILE:ghostball>")
+# The reconnect test runs ghostball-server and two ghostball-agent processes itself.
+target_compile_definitions(ghostball_tests PRIVATE
+  GHOSTBALL_SERVER_BIN="$<TARGET_FILE:ghostball-server>"
+  GHOSTBALL_AGENT_BIN="$<TARGET_FILE:ghostball-agent>")
+add_dependencies(ghostball_tests ghostball-server ghostball-agent)
 target_compile_definitions(ghostball_tests PRIVATE
   GHOSTBALL_FIXTURES_DIR="${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz")
 catch_discover_tests(ghostball_tests)
