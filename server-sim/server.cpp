@@ -361,6 +361,7 @@ void Server::startMatch(std::int64_t match_id) {
       "AND st.seq=(SELECT MAX(seq) FROM states WHERE game_id=g.id)");
   g.args(match_id);
   std::vector<std::int64_t> resumed;
+  std::vector<GameRt*> resumed_states;
   while (g.step()) {
     auto rt = std::make_unique<GameRt>();
     rt->id = g.integer(0);
@@ -374,12 +375,21 @@ void Server::startMatch(std::int64_t match_id) {
     if (!st) throw std::runtime_error("game " + std::to_string(rt->id) + ": bad recorded state");
     rt->state = st.value();
     rt->pending_since = Clock::now();
+    resumed_states.push_back(rt.get());
     spdlog::info("game {} resumed at state {} (clocks {} / {})", rt->id, rt->state_id,
                  rt->state.time_left, rt->state.time_left_opp);
     resumed.push_back(rt->id);
     games_[rt->id] = std::move(rt);
   }
   g.run();
+  // Submissions already recorded on a resumed state count as attempts, so a resubmission
+  // after a restart draws fresh noise instead of repeating the pre-crash draw.
+  for (GameRt* rt : resumed_states) {
+    auto count = db_->prepare("SELECT COUNT(*) FROM shots WHERE state_id=?1");
+    count.args(rt->state_id);
+    if (count.step()) rt->attempts = static_cast<int>(count.integer(0));
+    count.run();
+  }
   std::vector<std::int64_t> fresh;
   if (resumed.empty()) {
     if (mref.games_done < mref.games) {
