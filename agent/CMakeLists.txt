@@ -9,9 +9,15 @@ add_library(ghostball_agent
   random_player.cpp
   greedy_player.cpp
   local_game.cpp
+  shots/geometry.cpp
+  shots/step_tree.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
   PRIVATE ghostball_warnings)
+
+# Candidate-generation benchmark (issue 5): median time per seeded random position.
+add_executable(shots_bench shots/shots_bench.cpp)
+target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)
