@@ -11,6 +11,7 @@ add_library(ghostball_agent
   local_game.cpp
   shots/geometry.cpp
   shots/step_tree.cpp
+  position/pixel_rating.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
@@ -19,5 +20,9 @@ target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
 # Candidate-generation benchmark (issue 5): median time per seeded random position.
 add_executable(shots_bench shots/shots_bench.cpp)
 target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
+
+# Pixelwise position rating benchmark (issue 5): median time of a 1 cm grid.
+add_executable(position_bench position/position_bench.cpp)
+target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)

@@ -1,7 +1,9 @@
 # cli: the `ghostball` tools executable, over a small library the tests use too.
-add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp)
+add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp
+  analyze.cpp)
 target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules nlohmann_json::nlohmann_json
+target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
+  nlohmann_json::nlohmann_json
   PRIVATE ghostball_warnings)
 
 add_executable(ghostball main.cpp match.cpp selfplay.cpp)

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "cli/analyze.h"
 #include "cli/bench.h"
 #include "cli/conform.h"
 #include "cli/json_io.h"
@@ -187,10 +188,23 @@ int main(int argc, char** argv) {
   selfplay->add_option("--seed", self_o.seed, "Seed")->capture_default_str();
   selfplay->add_flag("-v,--verbose", self_o.verbose, "A line per game");
 
+  cli::AnalyzeOptions analyze_o;
+  auto* analyze = app.add_subcommand(
+      "analyze", "Candidate shots of a GameState; --svg: table, best paths, position heat map");
+  analyze->add_option("state", analyze_o.state, "FastFiz GameState string, or a file with one")
+      ->required();
+  analyze->add_option("--svg", analyze_o.svg, "Write an SVG of the table here");
+  analyze->add_option("--paths", analyze_o.paths, "Best shots drawn")->capture_default_str();
+  analyze->add_option("--list", analyze_o.list, "Shots printed (0: all)")->capture_default_str();
+  analyze->add_option("--cell", analyze_o.cell, "Heat map grid (m)")
+      ->check(CLI::Range(0.002, 0.1))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*demo) return runDemo(demo_seed);
+    if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
     if (*match) return cli::runMatch(match_o);
     if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);
