@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "cli/conform.h"
+#include "cli/json_io.h"
 #include "physics/noise.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "physics/table_codec.h"
+#include "rules/game.h"
 #include "rules/game_codec.h"
 
 namespace ghostball::cli {
@@ -69,9 +71,9 @@ void checkError(CaseCheck& cc, const json& c, const physics::ParseError& got, bo
 
 void checkBalls(CaseCheck& cc, const physics::TableState& t, const json& balls,
                 const std::string& what) {
-  cc.expect(t.count == static_cast<int>(balls.size()),
-            what + " ball count " + std::to_string(t.count) + " vs " +
-                std::to_string(balls.size()));
+  cc.expect(
+      t.count == static_cast<int>(balls.size()),
+      what + " ball count " + std::to_string(t.count) + " vs " + std::to_string(balls.size()));
   for (int i = 0; i < t.count && i < static_cast<int>(balls.size()); ++i) {
     const json& e = balls[static_cast<std::size_t>(i)];
     const physics::Ball& b = t.balls[static_cast<std::size_t>(i)];
@@ -102,29 +104,14 @@ void checkTableState(CaseCheck& cc, const json& c) {
   cc.expect(canonical == c.at("canonical").get<std::string>(),
             "canonical " + show(canonical) + " vs " + show(c.at("canonical")));
   const auto again = physics::parseTableState(canonical);
-  const bool fixpoint = again.ok() && physics::formatTableState(again.value()) == canonical &&
-                        again.value() == t;
+  const bool fixpoint =
+      again.ok() && physics::formatTableState(again.value()) == canonical && again.value() == t;
   cc.expect(fixpoint == c.at("canonical_is_fixpoint").get<bool>(), "canonical_is_fixpoint");
   if (c.value("subcategory", "").find("server") != std::string::npos) {
     // The server's own encoding of the same table, byte for byte.
     cc.expect(physics::formatTableStateServer(t) == input,
               "server encoding " + show(physics::formatTableStateServer(t)));
   }
-}
-
-// Spec §10.1's derived predicates, from the fields (the fixture records FastFiz's getters).
-bool terminal(const rules::GameState& g) {
-  return g.turn_type == rules::TurnType::kReserved || g.turn_type == rules::TurnType::kWin;
-}
-bool positionRequired(const rules::GameState& g) {
-  using rules::TurnType;
-  return g.turn_type == TurnType::kBreak || g.turn_type == TurnType::kBallInHand ||
-         g.turn_type == TurnType::kBehindLine;
-}
-bool shotRequired(const rules::GameState& g) {
-  using rules::TurnType;
-  return !terminal(g) && g.turn_type != TurnType::kEightBallFoulOnBreak &&
-         g.turn_type != TurnType::kEightBallPocketedOnBreak;
 }
 
 void checkGameState(CaseCheck& cc, const json& c) {
@@ -144,17 +131,18 @@ void checkGameState(CaseCheck& cc, const json& c) {
   cc.expect(static_cast<int>(g.turn_type) == p.at("turn_type_int").get<int>(), "turn_type");
   cc.expect(g.time_left == p.at("time_left").get<double>(), "time_left");
   cc.expect(g.time_left_opp == p.at("time_left_opp").get<double>(), "time_left_opp");
-  cc.expect(g.cur_player_started == p.at("cur_player_started").get<bool>(),
-            "cur_player_started");
+  cc.expect(g.cur_player_started == p.at("cur_player_started").get<bool>(), "cur_player_started");
   cc.expect(g.open_table == p.at("open_table").get<bool>(), "open_table");
   cc.expect(g.solids == p.at("playing_solids").get<bool>(), "playing_solids");
   cc.expect(g.table.count == p.at("num_balls").get<int>(), "num_balls");
   cc.expect(physics::formatTableState(g.table) == p.at("table_state").get<std::string>(),
             "embedded table string");
-  cc.expect(terminal(g) == p.at("terminal").get<bool>(), "terminal");
-  cc.expect(positionRequired(g) == p.at("position_required").get<bool>(), "position_required");
-  cc.expect(shotRequired(g) == p.at("shot_required").get<bool>(), "shot_required");
-  cc.expect((!shotRequired(g) && !terminal(g)) == p.at("decision_allowed").get<bool>(),
+  // The library's predicates (spec §10.1) against FastFiz's getters.
+  cc.expect(rules::isTerminal(g) == p.at("terminal").get<bool>(), "terminal");
+  cc.expect(rules::isPositionRequired(g) == p.at("position_required").get<bool>(),
+            "position_required");
+  cc.expect(rules::isShotRequired(g) == p.at("shot_required").get<bool>(), "shot_required");
+  cc.expect(rules::isDecisionAllowed(g) == p.at("decision_allowed").get<bool>(),
             "decision_allowed");
   const std::string canonical = rules::formatGameState(g);
   cc.expect(canonical == c.at("canonical").get<std::string>(),
@@ -166,11 +154,6 @@ void checkGameState(CaseCheck& cc, const json& c) {
     cc.expect(rules::formatGameStateServer(g) == input,
               "server encoding " + show(rules::formatGameStateServer(g)));
   }
-}
-
-physics::ShotParams paramsFromJson(const json& j) {
-  return {j.at("a").get<double>(), j.at("b").get<double>(), j.at("theta").get<double>(),
-          j.at("phi").get<double>(), j.at("v").get<double>()};
 }
 
 void checkNoise(CaseCheck& cc, const json& c) {
@@ -188,7 +171,7 @@ void checkNoise(CaseCheck& cc, const json& c) {
   const json& p = c.at("parsed");
   cc.expect(static_cast<int>(n.kind) == p.at("noise_type").get<int>(), "noise_type");
   if (p.contains("sigma")) {
-    const physics::ShotParams s = paramsFromJson(p.at("sigma"));
+    const physics::ShotParams s = shotFromJson(p.at("sigma"));
     cc.expect(n.sigma == physics::NoiseSigmas{s.a, s.b, s.theta, s.phi, s.v}, "sigma");
   }
   const std::string canonical = physics::formatNoise(n);
@@ -203,12 +186,12 @@ void checkNoise(CaseCheck& cc, const json& c) {
   const json& rng_spec = c.at("gsl_rng");
   if (rng_spec.at("type") != "mt19937") throw std::runtime_error("codec fixture: rng type");
   const auto seed = rng_spec.at("seed").get<std::uint64_t>();
-  const physics::ShotParams base = paramsFromJson(an.at("base_shot"));
+  const physics::ShotParams base = shotFromJson(an.at("base_shot"));
   physics::Rng rng(seed);
   const json& first = an.at("first_samples_after_seed");
   for (std::size_t k = 0; k < first.size(); ++k) {
     const physics::ShotParams got = n.applied(base, rng);
-    cc.expect(got == paramsFromJson(first[k]), "noisy shot " + std::to_string(k) + " differs");
+    cc.expect(got == shotFromJson(first[k]), "noisy shot " + std::to_string(k) + " differs");
   }
   // The statistics of `samples` draws from the same seed: means and standard deviations of the
   // deltas agree to rounding (the same stream), which fixes the order and the units.
@@ -217,8 +200,8 @@ void checkNoise(CaseCheck& cc, const json& c) {
   double sum[5] = {}, sum2[5] = {};
   for (int k = 0; k < samples; ++k) {
     const physics::ShotParams got = n.applied(base, rng);
-    const double d[5] = {got.a - base.a, got.b - base.b, got.theta - base.theta,
-                         got.phi - base.phi, got.v - base.v};
+    const double d[5] = {got.a - base.a, got.b - base.b, got.theta - base.theta, got.phi - base.phi,
+                         got.v - base.v};
     for (int i = 0; i < 5; ++i) sum[i] += d[i], sum2[i] += d[i] * d[i];
   }
   static constexpr const char* kNames[] = {"a", "b", "theta", "phi", "v"};
@@ -255,7 +238,7 @@ void checkGameShotLog(CaseCheck& cc, const json& c) {
   cc.expect(entries[0].game_type == state.game_type, "GTYPE vs STATE game type");
   // The SHOT line records the shot the fixture lists, field by field.
   const json& shot = c.at("shot");
-  cc.expect(s.executed == paramsFromJson(shot.at("params")), "executed params");
+  cc.expect(s.executed == shotFromJson(shot.at("params")), "executed params");
   cc.expect(s.cue_x == shot.at("cue_x").get<double>(), "cue_x");
   cc.expect(s.cue_y == shot.at("cue_y").get<double>(), "cue_y");
   cc.expect(s.ball == shot.at("ball").get<int>(), "ball");
@@ -270,8 +253,8 @@ void checkGameShotLog(CaseCheck& cc, const json& c) {
     const double d[5] = {s.executed.a - s.noiseless.a, s.executed.b - s.noiseless.b,
                          s.executed.theta - s.noiseless.theta, s.executed.phi - s.noiseless.phi,
                          s.executed.v - s.noiseless.v};
-    const double sig[5] = {s.noise.sigma.a, s.noise.sigma.b, s.noise.sigma.theta,
-                           s.noise.sigma.phi, s.noise.sigma.v};
+    const double sig[5] = {s.noise.sigma.a, s.noise.sigma.b, s.noise.sigma.theta, s.noise.sigma.phi,
+                           s.noise.sigma.v};
     bool plausible = true;
     for (int i = 0; i < 5; ++i) plausible = plausible && std::abs(d[i]) <= 6 * sig[i];
     cc.expect(plausible, "noise deltas beyond 6 sigma");
@@ -292,9 +275,9 @@ void checkGameShotLog(CaseCheck& cc, const json& c) {
   const physics::ShotOutcome out = physics::simulateShot(placed.table, s.executed);
   cc.expect(out.ok(), "the logged shot does not execute");
   // A break is chaotic at the 1e-7..1e-4 m level (fixture README); its last event time too.
-  cc.expect(std::abs(out.summary.duration - s.duration) <= 1e-6 * std::max(1.0, s.duration),
-            "duration " + std::to_string(out.summary.duration) + " vs " +
-                std::to_string(s.duration));
+  cc.expect(
+      std::abs(out.summary.duration - s.duration) <= 1e-6 * std::max(1.0, s.duration),
+      "duration " + std::to_string(out.summary.duration) + " vs " + std::to_string(s.duration));
   // submit_shot's XML-RPC arguments: identification, then GameShot's fields in order.
   cc.expect(c.at("xmlrpc_signature").get<std::string>() == rules::kSubmitShotSignature,
             "xmlrpc signature");
@@ -305,8 +288,7 @@ void checkGameShotLog(CaseCheck& cc, const json& c) {
       args[7].get<double>() == s.executed.phi && args[8].get<double>() == s.executed.v &&
       args[9].get<double>() == s.cue_x && args[10].get<double>() == s.cue_y &&
       args[11].get<int>() == s.ball && args[12].get<int>() == static_cast<int>(s.pocket) &&
-      args[13].get<int>() == static_cast<int>(s.decision) &&
-      args[14].get<double>() == s.time_spent;
+      args[13].get<int>() == static_cast<int>(s.decision) && args[14].get<double>() == s.time_spent;
   cc.expect(args_ok, "xmlrpc submit_shot argument order");
 }
 

@@ -189,7 +189,10 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
   INFO("logs and records in " << dir.string());
   const std::string db = (dir / "match.db").string();
   const fs::path port_file = dir / "server.port";
-  const int games = 8;
+  // Enough games that the match cannot finish between the first game_ended and the freeze,
+  // even on a loaded machine. With 8 games one run failed under load; its failing assertion
+  // was not captured, so this is the likeliest cause, not a proven one.
+  const int games = 24;
 
   const std::uint16_t port = freePort();
   REQUIRE(port != 0);

@@ -21,8 +21,13 @@ AngleWindow between(Vec2 from_a, Vec2 to_a, Vec2 from_b, Vec2 to_b) {
   return d >= 0.0 ? AngleWindow{a, d} : AngleWindow{b, -d};
 }
 
-Vec2 mid(Vec2 a, Vec2 b) {
-  return (a + b) * 0.5;
+// A step that starts where a leg leaves its cushion or kiss: it runs from the contacts to the
+// targets, and its window is the span of those directions.
+void startAfterContact(Step& step, const Leg& leg) {
+  step.start = (leg.via_first + leg.via_second) * 0.5;
+  step.target_first = leg.target_first;
+  step.target_second = leg.target_second;
+  step.window = between(leg.via_first, leg.target_first, leg.via_second, leg.target_second);
 }
 
 }  // namespace
@@ -135,10 +140,7 @@ const std::vector<Shot>& ShotGenerator::generate(const physics::TableState& tabl
         p.type = StepType::kPocket;
         p.ball = b;
         p.pocket = m.pocket;
-        p.start = mid(leg->via_first, leg->via_second);
-        p.target_first = leg->target_first;
-        p.target_second = leg->target_second;
-        p.window = between(leg->via_first, leg->target_first, leg->via_second, leg->target_second);
+        startAfterContact(p, *leg);
         const std::int32_t pocket_step = add(p);
         Step r;
         r.type = StepType::kRail;
@@ -185,9 +187,7 @@ const std::vector<Shot>& ShotGenerator::generate(const physics::TableState& tabl
             finish(e, add(s), leg->window, 0);
             continue;
           }
-          s.start = mid(leg->via_first, leg->via_second);
-          s.window =
-              between(leg->via_first, leg->target_first, leg->via_second, leg->target_second);
+          startAfterContact(s, *leg);
           Step r;
           r.type = StepType::kRail;
           r.ball = kCueBall;
@@ -222,11 +222,7 @@ const std::vector<Shot>& ShotGenerator::generate(const physics::TableState& tabl
             s.type = StepType::kStrike;
             s.ball = kCueBall;
             s.other = e.ball;
-            s.start = mid(leg->via_first, leg->via_second);
-            s.target_first = leg->target_first;
-            s.target_second = leg->target_second;
-            s.window =
-                between(leg->via_first, leg->target_first, leg->via_second, leg->target_second);
+            startAfterContact(s, *leg);
             s.next = e.step;
             Step kiss;
             kiss.type = StepType::kKiss;
