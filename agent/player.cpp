@@ -71,6 +71,11 @@ std::vector<std::string> playerNames() {
 }
 
 std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed) {
+  return makePlayer(name, seed, PlayerOptions{});
+}
+
+std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed,
+                                   const PlayerOptions&) {
   if (name == "conceder") return std::make_unique<ConcederPlayer>();
   if (name == "random") return std::make_unique<RandomPlayer>(seed);
   if (name == "greedy") return std::make_unique<GreedyPlayer>();

@@ -69,9 +69,21 @@ rules::GameShot concession();
 // A GameShot carrying only a decision.
 rules::GameShot decisionShot(rules::Decision d);
 
-// The names makePlayer accepts: "conceder", "random", "greedy".
+// How a player is built beyond its name and seed (issue 8). Players ignore what they have no use
+// for: the baselines take neither a parameter file nor threads.
+struct PlayerOptions {
+  std::string params_file;  // JSON file of tunables (jpool: agent/planner's parameter struct); "" =
+                            // defaults
+  int threads = 1;  // worker threads for planning; the same seed and threads give the same shot
+};
+
+// The names makePlayer accepts: "conceder", "random", "greedy" (and the planners that join).
 std::vector<std::string> playerNames();
 // nullptr for an unknown name. `seed` makes random choices reproducible.
 std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed = 1);
+// As above; throws std::invalid_argument with a message naming the file when options.params_file
+// cannot be read or does not parse.
+std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed,
+                                   const PlayerOptions& options);
 
 }  // namespace ghostball::agent
