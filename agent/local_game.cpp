@@ -1,30 +1,58 @@
 #include "agent/local_game.h"
 
+#include <algorithm>
+#include <chrono>
+
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
 
 namespace ghostball::agent {
 
-LocalGameResult playLocalGame(Player& breaker, Player& other, std::uint64_t seed,
-                              const LocalGameOptions& options) {
+namespace {
+
+int objectBallsInPlay(const physics::TableState& t) {
+  int n = 0;
+  for (const physics::Ball& b : t) {
+    if (b.id != physics::kCueBall && physics::isInPlay(b.state)) ++n;
+  }
+  return n;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The game loop shared by both entry points. `rng` has already drawn the rack (if any); it
+// feeds re-racks and re-spotting from here on.
+LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rng& rng,
+                         physics::Rng& noise_rng, bool from_break,
+                         const LocalGameOptions& options) {
   LocalGameResult res;
-  physics::Rng rng(seed);
-  physics::Rng noise_rng(seed * 7919 + 17);
   physics::Simulator sim;
-  rules::GameState state = rules::rackedState(options.game, rng);
-  Player* players[2] = {&breaker, &other};
   bool other_shot = false;
   int submissions = 0;
-  while (!rules::isTerminal(state)) {
+  for (int turn = 0; !rules::isTerminal(state); ++turn) {
     if (submissions >= options.max_shots) return res;  // a draw
     const int cur = state.cur_player_started ? 0 : 1;
     if (cur == 1) other_shot = true;
+    ShotRecord rec;
+    rec.shooter = cur;
+    rec.turn = turn;
+    rec.turn_type = state.turn_type;
+    rec.shot_required = rules::isShotRequired(state);
+    const int balls_before = objectBallsInPlay(state.table);
+    const auto t0 = std::chrono::steady_clock::now();
     rules::GameShot shot = players[cur]->decide(state, options.noise, Clock::fromState(state));
+    rec.think_seconds = secondsSince(t0);
+    rec.decided = shot;
+    if (options.clock_seconds > 0.0) shot.time_spent = rec.think_seconds;
     rules::ShotReport report;
     rules::GameShot executed;
-    for (int attempt = 0;; ++attempt) {
+    int attempt = 0;
+    for (;; ++attempt) {
       executed = shot;
+      if (attempt > 0) executed.time_spent = 0.0;  // the resubmission's thinking was charged
       if (attempt > options.max_retries) executed = concession();
       if (rules::isShotRequired(state) && executed.decision != rules::Decision::kConcede) {
         options.noise.apply(executed.params, noise_rng);
@@ -49,15 +77,61 @@ LocalGameResult playLocalGame(Player& breaker, Player& other, std::uint64_t seed
       break;
     }
     ++res.shots[cur];
+    rec.attempts = attempt + 1;
+    rec.report = report;
     if (report.physics_executed && report.verdict.foul) ++res.fouls[cur];
+    rec.object_balls_pocketed = std::max(0, balls_before - objectBallsInPlay(state.table));
+    if (report.result == rules::ShotResult::kTimeout) {
+      // The server ends the game for the opponent (spec §10.2 step 1).
+      rec.timed_out = true;
+      rec.game_over = true;
+      res.winner = 1 - cur;
+      res.end = GameEnd::kTimeLoss;
+      rec.state_after = &state;
+      if (options.on_shot) options.on_shot(rec);
+      return res;
+    }
     if (rules::isTerminal(state)) {
       const int winner = state.cur_player_started ? 0 : 1;
       res.winner = winner;
       res.end = executed.decision == rules::Decision::kConcede ? GameEnd::kConceded : GameEnd::kWon;
-      res.off_break_win = winner == 0 && !other_shot;
+      res.off_break_win = from_break && winner == 0 && !other_shot;
+      rec.game_over = true;
+      rec.shooter_won = winner == cur;
+      rec.kept_turn = rec.shooter_won;
+    } else {
+      rec.kept_turn = (state.cur_player_started ? 0 : 1) == cur;
+    }
+    rec.state_after = &state;
+    if (options.on_shot && !options.on_shot(rec) && !rec.game_over) {
+      res.end = GameEnd::kStopped;
+      return res;
     }
   }
   return res;
+}
+
+}  // namespace
+
+LocalGameResult playLocalGame(Player& breaker, Player& other, std::uint64_t seed,
+                              const LocalGameOptions& options) {
+  physics::Rng rng(seed);
+  physics::Rng noise_rng(seed * 7919 + 17);
+  rules::GameState state = rules::rackedState(options.game, rng);
+  if (options.clock_seconds > 0.0) {
+    state.time_left = options.clock_seconds;
+    state.time_left_opp = options.clock_seconds;
+  }
+  Player* players[2] = {&breaker, &other};
+  return playLoop(state, players, rng, noise_rng, true, options);
+}
+
+LocalGameResult playLocalGameFrom(const rules::GameState& start, Player& a, Player& b,
+                                  std::uint64_t seed, const LocalGameOptions& options) {
+  physics::Rng rng(seed);
+  physics::Rng noise_rng(seed * 7919 + 17);
+  Player* players[2] = {&a, &b};
+  return playLoop(start, players, rng, noise_rng, false, options);
 }
 
 LocalMatchResult playLocalMatch(Player& p1, Player& p2, int games, std::uint64_t seed,

@@ -11,6 +11,7 @@
 #include "cli/analyze.h"
 #include "cli/bench.h"
 #include "cli/conform.h"
+#include "cli/eval_cli.h"
 #include "cli/json_io.h"
 #include "cli/match.h"
 #include "cli/selfplay.h"
@@ -200,9 +201,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.002, 0.1))
       ->capture_default_str();
 
+  const auto eval_cli = cli::addEvalCommands(app);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (const auto status = cli::runEvalCli(*eval_cli)) return *status;
     if (*demo) return runDemo(demo_seed);
     if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
     if (*match) return cli::runMatch(match_o);

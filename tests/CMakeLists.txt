@@ -26,6 +26,7 @@ add_executable(ghostball_tests
   agent_reconnect_test.cpp
   agent_shots_test.cpp
   agent_position_test.cpp
+  eval_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
@@ -41,6 +42,7 @@ target_compile_definitions(ghostball_tests PRIVATE
 add_dependencies(ghostball_tests ghostball-server ghostball-agent)
 target_compile_definitions(ghostball_tests PRIVATE
   GHOSTBALL_FIXTURES_DIR="${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz")
+target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_TEST_DATA_DIR="${GHOSTBALL_ROOT}/tests/data")
 catch_discover_tests(ghostball_tests)
 # GCC 12 reports a false maybe-uninitialized inside libstdc++'s <regex> (pulled in by Catch2's
 # main) when building with the sanitizers; it is not our code.

@@ -13,9 +13,16 @@ struct StoredBreak {
   double success = 0.0;      // measured fraction of breaks that keep the table, at the noise below
   double noise_scale = 0.0;  // ×E_FastFiz noise the success was measured at
   const char* provenance = "";  // the command that found and measured it
+  int samples = 0;              // racks × noise draws of the measurement (0: not measured)
+  double ci_low = 0.0;          // 95% Wilson interval of `success`
+  double ci_high = 0.0;
+  double fastfiz_default_success = 0.0;  // FastFiz's default break on the same samples
 };
 
-// The stored break for a game type.
+// The stored break for a game type at the tournament's noise (×1 E_FastFiz).
 const StoredBreak& storedBreak(rules::GameType type);
+// The break searched and measured at the noise level nearest `noise_scale` (×E_FastFiz: 1, 0.5
+// or 0 = none). 9-ball: FastFiz's default break, unmeasured, at every noise.
+const StoredBreak& storedBreak(rules::GameType type, double noise_scale);
 
 }  // namespace ghostball::agent

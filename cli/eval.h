@@ -1,0 +1,165 @@
+// `ghostball eval …` (issue 8 item 6): a player measured in process, with the server's referee
+// (agent/local_game.h over rules::executeShot), games in parallel on a thread pool, a progress
+// bar on stderr, a final table on stdout and optionally JSON. Game i is seeded from (seed, i)
+// only, and its players are built afresh from that seed, so the results do not depend on --jobs.
+//
+//   offbreak  the player breaks every game against the conceder (thesis §5.1)
+//   success   shot success rate and average streak length (§5.2), the same games by default
+//   match     A against B, breaks alternating
+//   runout    from each GameState of a file until the turn is lost
+//   positions writes such a file, reproducibly from a seed
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "agent/break/proportion.h"
+#include "agent/local_game.h"
+#include "rules/game_state.h"
+
+namespace ghostball::cli {
+
+struct EvalOptions {
+  int games = 200;
+  double noise = 1.0;  // × E_FastFiz (physics::kFastFizSigmas); 0: none
+  std::uint64_t seed = 1;
+  int jobs = 0;  // games in parallel; 0: the hardware threads
+  std::string player = "greedy";
+  std::string params_file;  // agent::PlayerOptions::params_file
+  int threads = 1;          // agent::PlayerOptions::threads
+  std::string opponent = "conceder";
+  std::string ruleset = "fastfiz";  // fastfiz | bca
+  double clock = 600.0;             // s per player per game (the tournament's); 0: no limit
+  std::string json;                 // also write the results here
+  bool progress = true;             // the progress bar on stderr
+};
+
+// The seed of game i of a run: unrelated streams for neighbouring i and seeds.
+std::uint64_t evalGameSeed(std::uint64_t seed, int game);
+// The seed a player of that game is built with (side 0: player A).
+std::uint64_t evalPlayerSeed(std::uint64_t game_seed, int side);
+
+// Why the breaker of an off-break game lost the turn (or the game) first.
+enum class TurnLoss : std::uint8_t {
+  kNone,         // won off the break
+  kBreakFailed,  // the break lost the turn (a foul, or no ball and fewer than 4 rails)
+  kMiss,         // a later shot pocketed nothing legally, no foul
+  kFoul,         // a later shot fouled
+  kEightBall,    // lost the game on the 8-ball (pocketed early or with a foul)
+  kTime,         // overran the clock
+  kConceded,     // conceded (the player's choice, or after 10 impossible resubmissions)
+  kOther,        // a draw (the shot cap) or a rules error
+};
+inline constexpr int kTurnLossKinds = 8;
+const char* turnLossName(TurnLoss l);
+
+// What one side did in one game, from the loop's per-turn records.
+struct SideTally {
+  int shots = 0;        // shot turns (decision turns not included)
+  int kept = 0;         // shot turns after which the side kept the turn or won
+  int break_shots = 0;  // of `shots`, breaks
+  int break_kept = 0;
+  int breaks_pocketing = 0;  // breaks that dropped an object ball and kept the turn
+  int visits = 0;            // maximal runs of consecutive shot turns
+  int decisions = 0;         // decision turns
+  int fouls = 0;
+  int balls_pocketed = 0;       // object balls dropped on its shot turns
+  std::vector<double> think_s;  // s, wall time of each decide()
+  TurnLoss first_loss = TurnLoss::kNone;
+  bool ran_out = false;  // won without ever losing the turn
+};
+
+struct GameTally {
+  agent::LocalGameResult result;
+  SideTally side[2];  // 0: player A (who broke, or who is to move in a runout position)
+};
+
+// Builds players (throws std::invalid_argument for an unknown name or a bad params file).
+std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_t seed,
+                                           const EvalOptions& o);
+agent::LocalGameOptions localOptions(const EvalOptions& o);
+
+// Plays `count` games on o.jobs threads; `play(i)` plays game i and must depend on i only.
+// Returns the tallies in game order.
+std::vector<GameTally> runGames(int count, const EvalOptions& o, const std::string& label,
+                                const std::function<GameTally(int)>& play);
+
+// One game with per-turn tallies. `stop_at_turn_loss_of`: end at that side's first lost shot turn
+// (-1: play to the end).
+GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
+                      const agent::LocalGameOptions& lo, const rules::GameState* start = nullptr,
+                      int stop_at_turn_loss_of = -1);
+
+// Decision times of a set of decide() calls.
+struct TimeStats {
+  std::size_t count = 0;
+  double median = 0.0, p90 = 0.0, max = 0.0;  // s
+};
+TimeStats timeStats(std::vector<double> seconds);
+
+// --- The commands' results (what the tables and the JSON show) ---
+
+struct OffBreakResult {
+  int games = 0;
+  agent::Proportion wins;           // off-break wins
+  int losses[kTurnLossKinds] = {};  // by TurnLoss
+  int games_lost_on_time = 0;
+  int shots = 0, kept = 0, visits = 0, decisions = 0;
+  int break_shots = 0, break_kept = 0, breaks_pocketing = 0;
+  TimeStats think;
+  double seconds = 0.0;  // wall time of the run
+};
+
+// Off-break games (the player breaks, the conceder answers): the numbers of both offbreak and
+// success come from these.
+OffBreakResult evalOffBreak(const EvalOptions& o);
+// success: the same games against o.opponent (the conceder by default, as §5.2 did).
+OffBreakResult evalSuccess(const EvalOptions& o);
+void printOffBreak(std::ostream& os, const EvalOptions& o, const OffBreakResult& r);
+void printSuccess(std::ostream& os, const EvalOptions& o, const OffBreakResult& r);
+
+struct MatchSide {
+  std::string name;
+  agent::Proportion wins;
+  int off_break_wins = 0;  // won without the opponent ever shooting (as breaker)
+  int breaks = 0;
+  int shots = 0, kept = 0, fouls = 0, time_losses = 0, bad_params = 0;
+  TimeStats think;
+};
+struct MatchResult {
+  int games = 0, draws = 0;
+  MatchSide side[2];
+  double seconds = 0.0;
+};
+MatchResult evalMatch(const EvalOptions& o, const std::string& a, const std::string& b);
+void printMatch(std::ostream& os, const EvalOptions& o, const MatchResult& r);
+
+// Reads a positions file: one FastFiz GameState string per line; blank lines and lines starting
+// with '#' are skipped. Throws std::invalid_argument naming the line number and the parse error,
+// or a state that does not require a shot.
+std::vector<rules::GameState> parsePositions(const std::string& text, const std::string& name);
+
+struct RunoutResult {
+  int positions = 0;
+  agent::Proportion runouts;
+  std::vector<int> balls;  // object balls pocketed per position
+  std::vector<bool> ran_out;
+  int shots = 0, kept = 0, time_losses = 0;
+  TimeStats think;
+  double seconds = 0.0;
+};
+RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState>& positions);
+void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
+
+// `count` mid-game 8-ball positions with a shot required: from seeded racks, greedy against
+// greedy at E_FastFiz noise for a seeded number of turns; the clocks are set to 0 (no limit).
+std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed);
+
+// JSON forms (written by --json).
+std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const char* command);
+std::string matchJson(const EvalOptions& o, const MatchResult& r);
+std::string runoutJson(const EvalOptions& o, const RunoutResult& r);
+
+}  // namespace ghostball::cli

@@ -1,0 +1,183 @@
+#include "cli/eval_cli.h"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+
+#include "agent/player.h"
+#include "cli/eval.h"
+#include "cli/eval_break.h"
+#include "rules/game_codec.h"
+
+namespace ghostball::cli {
+
+struct EvalCli {
+  CLI::App* eval = nullptr;
+  CLI::App* offbreak = nullptr;
+  CLI::App* success = nullptr;
+  CLI::App* match = nullptr;
+  CLI::App* runout = nullptr;
+  CLI::App* positions = nullptr;
+  CLI::App* break_search = nullptr;
+  EvalOptions offbreak_o, success_o, match_o, runout_o;
+  std::string match_a = "greedy", match_b = "random";
+  std::string runout_file;
+  int positions_count = 100;
+  std::uint64_t positions_seed = 1;
+  BreakSearchCliOptions break_o;
+};
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeJson(const std::string& path, const std::string& text) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << text << "\n";
+}
+
+// The flags every eval command shares. `with_player`: --player/--params/--threads (match names
+// its two players instead and shares --params/--threads).
+void commonFlags(CLI::App* c, EvalOptions& o, bool with_games, bool with_player) {
+  if (with_games) {
+    c->add_option("--games", o.games, "Games to play")
+        ->check(CLI::Range(1, 1000000))
+        ->capture_default_str();
+  }
+  c->add_option("--noise", o.noise, "Noise as a multiple of E_FastFiz (0: none)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed: game i is seeded from (seed, i)")->capture_default_str();
+  c->add_option("--jobs", o.jobs, "Games in parallel (0: the hardware threads)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  if (with_player) {
+    c->add_option("--player", o.player, "The player measured (agent::makePlayer name)")
+        ->capture_default_str();
+  }
+  c->add_option("--params", o.params_file, "The players' parameter file (JSON)");
+  c->add_option("--threads", o.threads, "Planning threads per player")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  c->add_option("--ruleset", o.ruleset, "fastfiz | bca")
+      ->check(CLI::IsMember({"fastfiz", "bca"}))
+      ->capture_default_str();
+  c->add_option("--clock", o.clock, "Seconds per player per game (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  c->add_option("--json", o.json, "Also write the results as JSON here");
+  c->add_flag("--no-progress{false}", o.progress, "No progress bar on stderr");
+}
+
+}  // namespace
+
+std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
+  auto cli = std::make_shared<EvalCli>();
+  EvalCli& c = *cli;
+  c.eval = app.add_subcommand("eval", "Measure a player in process (games in parallel)");
+  c.eval->require_subcommand(1);
+
+  c.offbreak = c.eval->add_subcommand(
+      "offbreak", "Wins off the break against the conceder (thesis 5.1), why the others were lost");
+  commonFlags(c.offbreak, c.offbreak_o, true, true);
+
+  c.success =
+      c.eval->add_subcommand("success", "Shot success rate and average streak length (thesis 5.2)");
+  commonFlags(c.success, c.success_o, true, true);
+  c.success->add_option("--opponent", c.success_o.opponent, "Who answers (the thesis: conceder)")
+      ->capture_default_str();
+
+  c.match = c.eval->add_subcommand("match", "Head-to-head between two players, breaks alternating");
+  c.match_o.games = 100;
+  commonFlags(c.match, c.match_o, true, false);
+  c.match->add_option("A", c.match_a, "First player (breaks game 1)")->required();
+  c.match->add_option("B", c.match_b, "Second player")->required();
+
+  c.runout = c.eval->add_subcommand(
+      "runout", "Play each position of a file until the turn is lost: run-outs, balls pocketed");
+  commonFlags(c.runout, c.runout_o, false, true);
+  c.runout->add_option("--positions", c.runout_file, "One FastFiz GameState string per line")
+      ->required();
+
+  c.positions = c.eval->add_subcommand(
+      "positions", "Write mid-game positions with a shot required, one GameState per line");
+  c.positions->add_option("--count", c.positions_count, "Positions")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  c.positions->add_option("--seed", c.positions_seed, "Seed")->capture_default_str();
+
+  BreakSearchCliOptions& b = c.break_o;
+  c.break_search = app.add_subcommand(
+      "break-search", "Particle-swarm search for the break; success with a 95% CI on fresh racks");
+  c.break_search->add_option("--noise", b.noise, "Noise as a multiple of E_FastFiz (0: none)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  c.break_search->add_option("--seed", b.search.seed, "Seed")->capture_default_str();
+  c.break_search->add_option("--particles", b.search.particles, "Swarm size")
+      ->check(CLI::Range(2, 10000))
+      ->capture_default_str();
+  c.break_search->add_option("--iterations", b.search.iterations, "Swarm iterations")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  c.break_search->add_option("--samples", b.search.samples, "Racks x noise draws per evaluation")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  c.break_search->add_option("--validation", b.search.validation, "Fresh samples for the result")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  c.break_search->add_option("--ruleset", b.ruleset, "fastfiz | bca")
+      ->check(CLI::IsMember({"fastfiz", "bca"}))
+      ->capture_default_str();
+  c.break_search->add_option("--json", b.json, "Also write the results as JSON here");
+  return cli;
+}
+
+std::optional<int> runEvalCli(const EvalCli& c) {
+  if (*c.break_search) return runBreakSearch(c.break_o);
+  if (!*c.eval) return std::nullopt;
+  if (*c.offbreak) {
+    const OffBreakResult r = evalOffBreak(c.offbreak_o);
+    printOffBreak(std::cout, c.offbreak_o, r);
+    writeJson(c.offbreak_o.json, offBreakJson(c.offbreak_o, r, "offbreak"));
+    return 0;
+  }
+  if (*c.success) {
+    const OffBreakResult r = evalSuccess(c.success_o);
+    printSuccess(std::cout, c.success_o, r);
+    writeJson(c.success_o.json, offBreakJson(c.success_o, r, "success"));
+    return 0;
+  }
+  if (*c.match) {
+    const MatchResult r = evalMatch(c.match_o, c.match_a, c.match_b);
+    printMatch(std::cout, c.match_o, r);
+    writeJson(c.match_o.json, matchJson(c.match_o, r));
+    return 0;
+  }
+  if (*c.runout) {
+    const std::vector<rules::GameState> positions =
+        parsePositions(readFile(c.runout_file), c.runout_file);
+    const RunoutResult r = evalRunout(c.runout_o, positions);
+    printRunout(std::cout, c.runout_o, r);
+    writeJson(c.runout_o.json, runoutJson(c.runout_o, r));
+    return 0;
+  }
+  if (*c.positions) {
+    std::cout << "# " << c.positions_count << " mid-game 8-ball positions with a shot required: "
+              << "ghostball eval positions --count " << c.positions_count << " --seed "
+              << c.positions_seed << "\n";
+    for (const rules::GameState& s : generatePositions(c.positions_count, c.positions_seed)) {
+      std::cout << rules::formatGameState(s) << "\n";
+    }
+    return 0;
+  }
+  return std::nullopt;
+}
+
+}  // namespace ghostball::cli

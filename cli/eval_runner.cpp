@@ -1,0 +1,229 @@
+// The evaluation's machinery: seeds, players, the thread pool, the progress bar and the per-turn
+// tallies of one game.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "cli/eval.h"
+
+namespace ghostball::cli {
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// The progress line: one updating line on a terminal, a line per 10% (and at the end) otherwise.
+class Progress {
+ public:
+  Progress(const std::string& label, int total, bool enabled)
+      : label_(label), total_(total), enabled_(enabled), tty_(isatty(2) != 0) {}
+
+  void update(int done, double seconds) {
+    if (!enabled_) return;
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = total_ > 0 ? done * kWidth / total_ : kWidth;
+      std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d games, %.0f s", label_.c_str(), fill,
+                   "##############################", kWidth - fill, "", done, total_, seconds);
+      if (done == total_) std::fputc('\n', stderr);
+      std::fflush(stderr);
+      return;
+    }
+    const int step = std::max(1, total_ / 10);
+    if (done == total_ || done / step > last_ / step) {
+      std::fprintf(stderr, "%s: %d/%d games, %.0f s\n", label_.c_str(), done, total_, seconds);
+      last_ = done;
+    }
+  }
+
+ private:
+  std::string label_;
+  int total_;
+  bool enabled_;
+  bool tty_;
+  int last_ = 0;
+};
+
+TurnLoss classify(const agent::ShotRecord& r) {
+  if (r.timed_out) return TurnLoss::kTime;
+  if (r.decided.decision == rules::Decision::kConcede || r.attempts > 1 + 10 ||
+      !r.report.physics_executed) {
+    return TurnLoss::kConceded;
+  }
+  if (r.turn_type == rules::TurnType::kBreak) return TurnLoss::kBreakFailed;
+  if (r.game_over && !r.shooter_won) return TurnLoss::kEightBall;
+  if (r.report.verdict.foul) return TurnLoss::kFoul;
+  return TurnLoss::kMiss;
+}
+
+}  // namespace
+
+std::uint64_t evalGameSeed(std::uint64_t seed, int game) {
+  return splitmix(splitmix(seed) + static_cast<std::uint64_t>(game));
+}
+
+std::uint64_t evalPlayerSeed(std::uint64_t game_seed, int side) {
+  return splitmix(game_seed ^ (0x504C4159ull + static_cast<std::uint64_t>(side)));  // "PLAY"
+}
+
+const char* turnLossName(TurnLoss l) {
+  switch (l) {
+    case TurnLoss::kNone:
+      return "none";
+    case TurnLoss::kBreakFailed:
+      return "break failed";
+    case TurnLoss::kMiss:
+      return "later miss";
+    case TurnLoss::kFoul:
+      return "foul";
+    case TurnLoss::kEightBall:
+      return "lost on 8-ball";
+    case TurnLoss::kTime:
+      return "time loss";
+    case TurnLoss::kConceded:
+      return "conceded";
+    case TurnLoss::kOther:
+      return "other";
+  }
+  return "?";
+}
+
+std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_t seed,
+                                           const EvalOptions& o) {
+  // The conceder and the baselines take no options; the planners read o.params_file / threads.
+  auto p = agent::makePlayer(name, seed, agent::PlayerOptions{o.params_file, o.threads});
+  if (!p) {
+    std::string names;
+    for (const std::string& n : agent::playerNames()) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown player '" + name + "' (known: " + names + ")");
+  }
+  return p;
+}
+
+agent::LocalGameOptions localOptions(const EvalOptions& o) {
+  agent::LocalGameOptions lo;
+  lo.ruleset = o.ruleset == "bca" ? rules::Ruleset::kBca : rules::Ruleset::kFastFiz;
+  lo.noise = o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
+  lo.clock_seconds = o.clock;
+  return lo;
+}
+
+std::vector<GameTally> runGames(int count, const EvalOptions& o, const std::string& label,
+                                const std::function<GameTally(int)>& play) {
+  std::vector<GameTally> out(static_cast<std::size_t>(std::max(0, count)));
+  int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::clamp(jobs, 1, std::max(1, count));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto worker = [&] {
+    for (int i; (i = next.fetch_add(1)) < count;) {
+      try {
+        out[static_cast<std::size_t>(i)] = play(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next.store(count);  // stop handing out games
+      }
+      done.fetch_add(1);
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  Progress progress(label, count, o.progress);
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  int shown = -1;
+  while (true) {
+    const int d = done.load();
+    if (d != shown) progress.update(d, seconds()), shown = d;
+    if (d >= count) break;
+    {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (error) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
+                      const agent::LocalGameOptions& base, const rules::GameState* start,
+                      int stop_at_turn_loss_of) {
+  GameTally t;
+  agent::LocalGameOptions lo = base;
+  int last_shooter = -1;  // the side of the previous shot turn, for visits
+  bool lost[2] = {false, false};
+  lo.on_shot = [&](const agent::ShotRecord& r) {
+    SideTally& s = t.side[r.shooter];
+    s.think_s.push_back(r.think_seconds);
+    if (!r.shot_required) {
+      ++s.decisions;
+      return true;
+    }
+    ++s.shots;
+    if (last_shooter != r.shooter) ++s.visits;
+    last_shooter = r.shooter;
+    if (r.report.physics_executed && r.report.verdict.foul) ++s.fouls;
+    s.balls_pocketed += r.object_balls_pocketed;
+    const bool is_break = r.turn_type == rules::TurnType::kBreak;
+    if (is_break) ++s.break_shots;
+    if (r.kept_turn) {
+      ++s.kept;
+      if (is_break) {
+        ++s.break_kept;
+        if (r.object_balls_pocketed > 0) ++s.breaks_pocketing;
+      }
+      return true;
+    }
+    if (!lost[r.shooter]) s.first_loss = classify(r);
+    lost[r.shooter] = true;
+    return r.shooter != stop_at_turn_loss_of;
+  };
+  t.result = start ? agent::playLocalGameFrom(*start, a, b, seed, lo)
+                   : agent::playLocalGame(a, b, seed, lo);
+  for (int k = 0; k < 2; ++k) {
+    SideTally& s = t.side[k];
+    s.ran_out = t.result.winner == k && !lost[k];
+    if (!lost[k] && t.result.winner != k) {
+      // The side never lost a shot turn, yet did not win: a draw or a rules error (a time loss
+      // or a concession is a lost shot turn, classified above).
+      s.first_loss = TurnLoss::kOther;
+    }
+  }
+  return t;
+}
+
+TimeStats timeStats(std::vector<double> s) {
+  TimeStats t;
+  t.count = s.size();
+  if (s.empty()) return t;
+  std::sort(s.begin(), s.end());
+  const auto at = [&](double q) {  // nearest rank
+    const std::size_t k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(s.size())));
+    return s[std::min(s.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  t.median = at(0.5);
+  t.p90 = at(0.9);
+  t.max = s.back();
+  return t;
+}
+
+}  // namespace ghostball::cli

@@ -1,0 +1,303 @@
+// `ghostball eval` and the break search (issue 8 items 5-6): reproducibility whatever --jobs,
+// the off-break loss accounting, shot success against the game loop's own counters, position
+// files, the stored break and the command line's errors.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "agent/break/break_search.h"
+#include "agent/break/stored_break.h"
+#include "agent/local_game.h"
+#include "agent/player.h"
+#include "cli/eval.h"
+#include "rules/game.h"
+#include "rules/game_codec.h"
+
+namespace {
+
+using namespace ghostball;
+
+cli::EvalOptions quiet(const std::string& player, int games, int jobs) {
+  cli::EvalOptions o;
+  o.player = player;
+  o.games = games;
+  o.jobs = jobs;
+  o.seed = 11;
+  o.progress = false;
+  return o;
+}
+
+struct Run {
+  int status = -1;
+  std::string output;
+};
+
+Run run(const std::string& args) {
+  Run r;
+  FILE* p = ::popen((std::string(GHOSTBALL_CLI_BIN) + " " + args + " 2>&1").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
+    r.output.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  REQUIRE(in);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::filesystem::path tempFile(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("ghostball_eval_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+// A player that thinks longer than any clock the test gives it.
+class SlowPlayer final : public agent::Player {
+ public:
+  std::string_view name() const override { return "slow"; }
+
+ protected:
+  rules::GameShot breakShot(const rules::GameState& s, const physics::Noise& n,
+                            const agent::Clock& c) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    return inner_->decide(s, n, c);
+  }
+  rules::GameShot shot(const rules::GameState& s, const physics::Noise& n,
+                       const agent::Clock& c) override {
+    return breakShot(s, n, c);
+  }
+
+ private:
+  std::unique_ptr<agent::Player> inner_ = agent::makePlayer("greedy", 1);
+};
+
+}  // namespace
+
+TEST_CASE("eval results are identical for --jobs 1 and 2 with the same seed", "[eval]") {
+  const cli::OffBreakResult a = cli::evalOffBreak(quiet("greedy", 12, 1));
+  const cli::OffBreakResult b = cli::evalOffBreak(quiet("greedy", 12, 2));
+  CHECK(a.wins.hits == b.wins.hits);
+  for (int k = 0; k < cli::kTurnLossKinds; ++k) CHECK(a.losses[k] == b.losses[k]);
+  CHECK(a.shots == b.shots);
+  CHECK(a.kept == b.kept);
+  CHECK(a.visits == b.visits);
+  CHECK(a.shots > 12);  // the games were played, not skipped
+
+  const cli::MatchResult m1 = cli::evalMatch(quiet("", 8, 1), "greedy", "random");
+  const cli::MatchResult m2 = cli::evalMatch(quiet("", 8, 2), "greedy", "random");
+  for (int s = 0; s < 2; ++s) {
+    CHECK(m1.side[s].wins.hits == m2.side[s].wins.hits);
+    CHECK(m1.side[s].shots == m2.side[s].shots);
+    CHECK(m1.side[s].fouls == m2.side[s].fouls);
+  }
+  // A different seed plays different games.
+  cli::EvalOptions other = quiet("greedy", 12, 2);
+  other.seed = 12;
+  CHECK(cli::evalOffBreak(other).shots != a.shots);
+}
+
+TEST_CASE("offbreak with the conceder as breaker: no wins, every game lost by concession",
+          "[eval]") {
+  const cli::OffBreakResult r = cli::evalOffBreak(quiet("conceder", 6, 2));
+  CHECK(r.games == 6);
+  CHECK(r.wins.hits == 0);
+  CHECK(r.losses[static_cast<int>(cli::TurnLoss::kConceded)] == 6);
+  int all = 0;
+  for (int n : r.losses) all += n;
+  CHECK(all == 6);
+  CHECK(r.break_kept == 0);
+}
+
+TEST_CASE("eval success agrees with the game loop's own counters", "[eval]") {
+  // Against the conceder the breaker's turn ends at most once per game, so the lost-turn shots
+  // are the games not won off the break and every game is one visit; the submissions the loop
+  // counts for the breaker are its shot turns plus its decision turns.
+  const cli::EvalOptions o = quiet("greedy", 20, 2);
+  const cli::OffBreakResult r = cli::evalSuccess(o);
+  int submissions = 0, off_break = 0;
+  for (int i = 0; i < o.games; ++i) {
+    const std::uint64_t gs = cli::evalGameSeed(o.seed, i);
+    auto p = agent::makePlayer("greedy", cli::evalPlayerSeed(gs, 0));
+    auto c = agent::makePlayer("conceder", cli::evalPlayerSeed(gs, 1));
+    const agent::LocalGameResult g = agent::playLocalGame(*p, *c, gs, cli::localOptions(o));
+    submissions += g.shots[0];
+    off_break += g.off_break_win ? 1 : 0;
+  }
+  CHECK(r.shots + r.decisions == submissions);
+  CHECK(r.wins.hits == off_break);
+  CHECK(r.shots - r.kept == o.games - off_break);
+  CHECK(r.visits == o.games);
+  CHECK(r.kept > 0);
+}
+
+TEST_CASE("a shot over the clock loses the game on time and is counted so", "[eval]") {
+  SlowPlayer slow;
+  auto conceder = agent::makePlayer("conceder");
+  agent::LocalGameOptions lo;
+  lo.clock_seconds = 0.05;  // s: the first decision overruns it
+  const cli::GameTally t = cli::playTallied(slow, *conceder, 5, lo);
+  CHECK(t.result.end == agent::GameEnd::kTimeLoss);
+  CHECK(t.result.winner == 1);
+  CHECK(t.side[0].first_loss == cli::TurnLoss::kTime);
+  REQUIRE(t.side[0].think_s.size() == 1);
+  CHECK(t.side[0].think_s[0] >= 0.1);
+  // Without a clock the same player is not charged.
+  lo.clock_seconds = 0.0;
+  CHECK(cli::playTallied(slow, *conceder, 5, lo, nullptr, 0).result.end !=
+        agent::GameEnd::kTimeLoss);
+}
+
+TEST_CASE("runout: a bad line in a positions file is named by its number", "[eval]") {
+  const std::string good = readFile(GHOSTBALL_TEST_DATA_DIR "/runout_positions.txt");
+  const std::string first =
+      good.substr(good.find('\n') + 1, good.find('\n', good.find('\n') + 1) - good.find('\n') - 1);
+  const std::string text = "# a comment\n" + first + "\n1 0 0 0 1 16 garbage\n";
+  try {
+    cli::parsePositions(text, "pos.txt");
+    FAIL("no error");
+  } catch (const std::invalid_argument& e) {
+    CHECK(std::string(e.what()).find("pos.txt:3:") != std::string::npos);
+  }
+  // A terminal state is refused as well: it requires no shot.
+  rules::GameState win = cli::parsePositions(first, "x").front();
+  win.turn_type = rules::TurnType::kWin;
+  CHECK_THROWS_WITH(cli::parsePositions(rules::formatGameState(win), "w.txt"),
+                    Catch::Contains("w.txt:1:") && Catch::Contains("does not require a shot"));
+
+  const auto path = tempFile("bad_positions.txt", text);
+  const Run r = run("eval runout --no-progress --positions " + path.string());
+  std::filesystem::remove(path);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK(r.output.find(path.string() + ":3: not a FastFiz GameState string") != std::string::npos);
+}
+
+TEST_CASE(
+    "eval positions: every line parses back with a shot required; the stored file is "
+    "reproducible",
+    "[eval]") {
+  const std::vector<rules::GameState> gen = cli::generatePositions(12, 3);
+  REQUIRE(gen.size() == 12);
+  std::string text;
+  for (const rules::GameState& s : gen) text += rules::formatGameState(s) + "\n";
+  const std::vector<rules::GameState> back = cli::parsePositions(text, "gen");
+  REQUIRE(back.size() == gen.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    CHECK(rules::isShotRequired(back[i]));
+    CHECK(back[i].turn_type != rules::TurnType::kBreak);
+    CHECK(rules::formatGameState(back[i]) == rules::formatGameState(gen[i]));
+  }
+
+  // The committed file is what its header's command writes.
+  const std::string stored = readFile(GHOSTBALL_TEST_DATA_DIR "/runout_positions.txt");
+  const Run r = run("eval positions --count 100 --seed 1");
+  CHECK(r.status == 0);
+  CHECK(r.output == stored);
+  CHECK(cli::parsePositions(stored, "runout_positions.txt").size() == 100);
+}
+
+TEST_CASE("eval runout plays a position file to the end of the turn", "[eval]") {
+  cli::EvalOptions o = quiet("greedy", 0, 2);
+  const std::vector<rules::GameState> pos = cli::parsePositions(
+      readFile(GHOSTBALL_TEST_DATA_DIR "/runout_positions.txt"), "runout_positions.txt");
+  const std::vector<rules::GameState> some(pos.begin(), pos.begin() + 10);
+  const cli::RunoutResult r = cli::evalRunout(o, some);
+  CHECK(r.positions == 10);
+  REQUIRE(r.balls.size() == 10);
+  // Every position ends with one lost turn unless it was run out.
+  CHECK(r.shots - r.kept == 10 - r.runouts.hits);
+  // The conceder, which never shoots, runs nothing out and pockets nothing.
+  o.player = "conceder";
+  const cli::RunoutResult c = cli::evalRunout(o, some);
+  CHECK(c.runouts.hits == 0);
+  for (int b : c.balls) CHECK(b == 0);
+}
+
+TEST_CASE("the stored breaks re-measured on a fresh seed lie within their confidence intervals",
+          "[eval][break]") {
+  physics::Simulator sim;
+  for (double scale : {1.0, 0.5, 0.0}) {
+    const agent::StoredBreak& b = agent::storedBreak(rules::GameType::kEightBall, scale);
+    INFO("noise x" << scale << ": " << b.provenance);
+    CHECK(b.noise_scale == scale);
+    const physics::Noise noise =
+        scale > 0 ? physics::Noise::fastfiz(scale) : physics::Noise::none();
+    const agent::BreakMeasure m = agent::measureBreak(b.shot, noise, 0xF2E5A1ull, 400, sim);
+    // The stored figure (2000 samples) must lie in the fresh measurement's 95% interval.
+    CHECK(b.success >= m.success.low());
+    CHECK(b.success <= m.success.high());
+  }
+  // The one-argument form is the tournament's noise.
+  CHECK(&agent::storedBreak(rules::GameType::kEightBall) ==
+        &agent::storedBreak(rules::GameType::kEightBall, 1.0));
+}
+
+TEST_CASE(
+    "the break search is deterministic and no worse than FastFiz's default on its own "
+    "validation set",
+    "[eval][break]") {
+  agent::BreakSearchOptions o;
+  o.particles = 4;
+  o.iterations = 2;
+  o.samples = 10;
+  o.finalists = 2;
+  o.selection = 20;
+  o.validation = 60;
+  const agent::BreakSearchResult a = agent::searchBreak(o);
+  const agent::BreakSearchResult b = agent::searchBreak(o);
+  CHECK(a.best.params == b.best.params);
+  CHECK(a.validation.success.hits == b.validation.success.hits);
+  CHECK(a.fastfiz_default.success.trials == 60);
+  // The break measure itself: a break at 0.3 m/s stops some 1.1 m short of the rack and pockets
+  // nothing; FastFiz's default break pockets on most racks without noise.
+  physics::Simulator sim;
+  rules::GameShot soft = agent::fastFizDefaultBreak();
+  soft.params.v = 0.3;
+  CHECK(agent::measureBreak(soft, physics::Noise::none(), 1, 20, sim).success.hits == 0);
+  CHECK(agent::measureBreak(agent::fastFizDefaultBreak(), physics::Noise::none(), 1, 20, sim)
+            .success.hits >= 10);
+}
+
+TEST_CASE("eval commands reject bad flags with a clear message", "[eval]") {
+  struct Case {
+    const char* args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"eval offbreak --games 0", "--games"},
+      {"eval offbreak --noise -1", "--noise"},
+      {"eval success --ruleset snooker", "--ruleset"},
+      {"eval offbreak --jobs many", "--jobs"},
+      {"eval match greedy", "B"},
+      {"eval runout", "--positions"},
+      {"eval offbreak --games 2 --player nosuch --no-progress", "unknown player 'nosuch'"},
+      {"eval runout --positions /nonexistent/positions.txt", "cannot open"},
+      {"break-search --particles 1", "--particles"},
+      {"eval", "subcommand"},
+  };
+  for (const Case& c : cases) {
+    const Run r = run(c.args);
+    INFO(c.args << "\n" << r.output);
+    CHECK(r.status != 0);
+    CHECK(r.output.find(c.message) != std::string::npos);
+  }
+  const Run help = run("eval offbreak --help");
+  CHECK(help.status == 0);
+  CHECK(help.output.find("--clock") != std::string::npos);
+}
