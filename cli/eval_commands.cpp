@@ -249,6 +249,8 @@ std::string matchJson(const EvalOptions& o, const MatchResult& r) {
   json j;
   j["command"] = "match";
   j["options"] = optionsJson(o);
+  j["options"].erase("player");  // match names its players below
+  j["options"].erase("opponent");
   j["games"] = r.games;
   j["draws"] = r.draws;
   for (const MatchSide& m : r.side) {
