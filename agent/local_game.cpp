@@ -32,6 +32,7 @@ LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rn
   physics::Simulator sim;
   bool other_shot = false;
   int submissions = 0;
+  rules::GameState before;  // reused: the turn's starting state for on_shot
   for (int turn = 0; !rules::isTerminal(state); ++turn) {
     if (submissions >= options.max_shots) return res;  // a draw
     const int cur = state.cur_player_started ? 0 : 1;
@@ -42,6 +43,10 @@ LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rn
     rec.turn_type = state.turn_type;
     rec.shot_required = rules::isShotRequired(state);
     const int balls_before = objectBallsInPlay(state.table);
+    if (options.on_shot) {
+      before = state;
+      rec.state_before = &before;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     rules::GameShot shot = players[cur]->decide(state, options.noise, Clock::fromState(state));
     rec.think_seconds = secondsSince(t0);

@@ -32,7 +32,9 @@ struct ShotRecord {
   bool game_over = false;
   bool shooter_won = false;
   bool timed_out = false;  // the submission overran the shooter's clock (SR_TIMEOUT)
-  const rules::GameState* state_after = nullptr;  // the state after the turn; valid in on_shot
+  const rules::GameState* state_before = nullptr;  // the state the player decided on; valid in
+                                                   // on_shot only (copied only when on_shot is set)
+  const rules::GameState* state_after = nullptr;   // the state after the turn; valid in on_shot
 };
 
 struct LocalGameOptions {

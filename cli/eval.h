@@ -53,6 +53,15 @@ enum class TurnLoss : std::uint8_t {
   kOther,        // a draw (the shot cap) or a rules error
 };
 inline constexpr int kTurnLossKinds = 8;
+
+// What limited a lost shot turn (an executed shot that lost the turn or the game), found by
+// replaying the decided shot on the same state: without noise it would have kept the turn
+// (execution: the shot was too fragile under noise); it fails even without noise and no
+// straight-in ghost-ball shot was there (position: greedy's agent/players.h ghostShots list
+// from the cue ball was empty, ball in hand excepted); otherwise the choice itself (selection).
+enum class LossCause : std::uint8_t { kExecution, kPosition, kSelection };
+inline constexpr int kLossCauses = 3;
+const char* lossCauseName(LossCause c);
 const char* turnLossName(TurnLoss l);
 
 // What one side did in one game, from the loop's per-turn records.
@@ -65,8 +74,9 @@ struct SideTally {
   int visits = 0;            // maximal runs of consecutive shot turns
   int decisions = 0;         // decision turns
   int fouls = 0;
-  int balls_pocketed = 0;       // object balls dropped on its shot turns
-  std::vector<double> think_s;  // s, wall time of each decide()
+  int balls_pocketed = 0;             // object balls dropped on its shot turns
+  std::vector<double> think_s;        // s, wall time of each decide()
+  int loss_causes[kLossCauses] = {};  // lost shot turns by LossCause
   TurnLoss first_loss = TurnLoss::kNone;
   bool ran_out = false;  // won without ever losing the turn
 };
@@ -108,6 +118,7 @@ struct OffBreakResult {
   int games_lost_on_time = 0;
   int shots = 0, kept = 0, visits = 0, decisions = 0;
   int break_shots = 0, break_kept = 0, breaks_pocketing = 0;
+  int loss_causes[kLossCauses] = {};
   TimeStats think;
   double seconds = 0.0;  // wall time of the run
 };
@@ -126,6 +137,7 @@ struct MatchSide {
   int off_break_wins = 0;  // won without the opponent ever shooting (as breaker)
   int breaks = 0;
   int shots = 0, kept = 0, fouls = 0, time_losses = 0, bad_params = 0;
+  int loss_causes[kLossCauses] = {};
   TimeStats think;
 };
 struct MatchResult {
@@ -147,6 +159,7 @@ struct RunoutResult {
   std::vector<int> balls;  // object balls pocketed per position
   std::vector<bool> ran_out;
   int shots = 0, kept = 0, time_losses = 0;
+  int loss_causes[kLossCauses] = {};
   TimeStats think;
   double seconds = 0.0;
 };

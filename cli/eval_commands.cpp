@@ -52,6 +52,22 @@ int jobsUsed(const EvalOptions& o, int count) {
   return std::clamp(j, 1, std::max(1, count));
 }
 
+void addCauses(int (&to)[kLossCauses], const int (&from)[kLossCauses]) {
+  for (int k = 0; k < kLossCauses; ++k) to[k] += from[k];
+}
+
+void printCauses(std::ostream& os, const std::string& indent, const int (&c)[kLossCauses]) {
+  os << indent << "lost turns by cause (the decided shot replayed without noise):\n";
+  for (int k = 0; k < kLossCauses; ++k) {
+    os << indent << "  " << std::left << std::setw(44) << lossCauseName(LossCause(k)) << c[k]
+       << "\n";
+  }
+}
+
+json causesJson(const int (&c)[kLossCauses]) {
+  return {{"execution", c[0]}, {"position", c[1]}, {"selection", c[2]}};
+}
+
 json timeJson(const TimeStats& t) {
   return {{"median_s", t.median}, {"p90_s", t.p90}, {"max_s", t.max}, {"decisions", t.count}};
 }
@@ -99,6 +115,7 @@ OffBreakResult breakerGames(const EvalOptions& o, const std::string& opponent,
     r.break_shots += s.break_shots;
     r.break_kept += s.break_kept;
     r.breaks_pocketing += s.breaks_pocketing;
+    addCauses(r.loss_causes, s.loss_causes);
     think.insert(think.end(), s.think_s.begin(), s.think_s.end());
   }
   r.think = timeStats(std::move(think));
@@ -134,6 +151,7 @@ void printOffBreak(std::ostream& os, const EvalOptions& o, const OffBreakResult&
   os << std::left << std::setw(24) << "shot success" << withCi(agent::Proportion{r.kept, r.shots})
      << "\n";
   os << std::left << std::setw(24) << "decision time" << timeLine(r.think) << "\n";
+  printCauses(os, "", r.loss_causes);
 }
 
 void printSuccess(std::ostream& os, const EvalOptions& o, const OffBreakResult& r) {
@@ -155,6 +173,7 @@ void printSuccess(std::ostream& os, const EvalOptions& o, const OffBreakResult& 
   os << std::left << std::setw(26) << "off-break wins" << withCi(r.wins) << "\n";
   os << std::left << std::setw(26) << "games lost on time" << r.games_lost_on_time << "\n";
   os << std::left << std::setw(26) << "decision time" << timeLine(r.think) << "\n";
+  printCauses(os, "", r.loss_causes);
 }
 
 std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const char* command) {
@@ -177,6 +196,7 @@ std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const ch
   j["shot_success"] = proportionJson(agent::Proportion{r.kept, r.shots});
   j["average_streak"] = r.visits ? double(r.shots) / r.visits : 0.0;
   j["decision_time"] = timeJson(r.think);
+  j["lost_turn_causes"] = causesJson(r.loss_causes);
   j["seconds"] = r.seconds;
   return j.dump(2);
 }
@@ -210,6 +230,7 @@ MatchResult evalMatch(const EvalOptions& o, const std::string& a, const std::str
       m.kept += g.side[s].kept;
       m.fouls += g.side[s].fouls;
       m.bad_params += g.result.bad_params[s];
+      addCauses(m.loss_causes, g.side[s].loss_causes);
       think[who(s)].insert(think[who(s)].end(), g.side[s].think_s.begin(), g.side[s].think_s.end());
     }
     if (g.result.winner < 0) {
@@ -241,6 +262,7 @@ void printMatch(std::ostream& os, const EvalOptions& o, const MatchResult& r) {
     os << "  " << std::left << std::setw(22) << "games lost on time" << m.time_losses << "\n";
     os << "  " << std::left << std::setw(22) << "bad params" << m.bad_params << "\n";
     os << "  " << std::left << std::setw(22) << "decision time" << timeLine(m.think) << "\n";
+    printCauses(os, "  ", m.loss_causes);
   }
   os << "draws " << r.draws << "\n";
 }
@@ -263,7 +285,8 @@ std::string matchJson(const EvalOptions& o, const MatchResult& r) {
                             {"fouls", m.fouls},
                             {"time_losses", m.time_losses},
                             {"bad_params", m.bad_params},
-                            {"decision_time", timeJson(m.think)}});
+                            {"decision_time", timeJson(m.think)},
+                            {"lost_turn_causes", causesJson(m.loss_causes)}});
   }
   j["seconds"] = r.seconds;
   return j.dump(2);
@@ -300,6 +323,7 @@ RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState
     r.shots += s.shots;
     r.kept += s.kept;
     if (s.first_loss == TurnLoss::kTime) ++r.time_losses;
+    addCauses(r.loss_causes, s.loss_causes);
     think.insert(think.end(), s.think_s.begin(), s.think_s.end());
   }
   r.think = timeStats(std::move(think));
@@ -324,6 +348,7 @@ void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r) 
      << "\n";
   os << std::left << std::setw(26) << "lost on time" << r.time_losses << "\n";
   os << std::left << std::setw(26) << "decision time" << timeLine(r.think) << "\n";
+  printCauses(os, "", r.loss_causes);
 }
 
 std::string runoutJson(const EvalOptions& o, const RunoutResult& r) {
@@ -338,6 +363,7 @@ std::string runoutJson(const EvalOptions& o, const RunoutResult& r) {
   j["kept"] = r.kept;
   j["time_losses"] = r.time_losses;
   j["decision_time"] = timeJson(r.think);
+  j["lost_turn_causes"] = causesJson(r.loss_causes);
   j["seconds"] = r.seconds;
   return j.dump(2);
 }

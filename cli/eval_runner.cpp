@@ -12,7 +12,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "agent/players.h"
 #include "cli/eval.h"
+#include "physics/simulator.h"
+#include "rules/game.h"
 
 namespace ghostball::cli {
 namespace {
@@ -68,7 +71,51 @@ TurnLoss classify(const agent::ShotRecord& r) {
   return TurnLoss::kMiss;
 }
 
+// The decided shot replayed without noise on the state it was decided on: would it have kept
+// the turn (or won)?
+bool keepsTurnWithoutNoise(const rules::GameState& before, rules::GameShot shot,
+                           rules::Ruleset ruleset) {
+  thread_local physics::Simulator sim;
+  rules::GameState s = before;
+  shot.time_spent = 0.0;
+  physics::Rng rng(1);
+  rules::ExecuteOptions eo;
+  eo.ruleset = ruleset;
+  const rules::ShotReport r = rules::executeShot(s, shot, sim, rng, eo);
+  if (r.error != rules::RulesError::kNone || !r.physics_executed) return false;
+  if (r.result != rules::ShotResult::kOk && r.result != rules::ShotResult::kOkLostTurn) {
+    return false;
+  }
+  // Kept the turn, or won: a TT_WIN state's current player is the winner.
+  return s.cur_player_started == before.cur_player_started;
+}
+
+bool straightShotAvailable(const rules::GameState& s) {
+  if (rules::isPositionRequired(s)) return true;  // ball in hand: the player chose the position
+  const physics::Ball* cue = s.table.find(physics::kCueBall);
+  return cue != nullptr && !agent::ghostShots(s.table, cue->pos, agent::legalTargets(s)).empty();
+}
+
+LossCause lossCause(const agent::ShotRecord& r, rules::Ruleset ruleset) {
+  const rules::GameState& before = *r.state_before;
+  if (keepsTurnWithoutNoise(before, r.decided, ruleset)) return LossCause::kExecution;
+  if (!straightShotAvailable(before)) return LossCause::kPosition;
+  return LossCause::kSelection;
+}
+
 }  // namespace
+
+const char* lossCauseName(LossCause c) {
+  switch (c) {
+    case LossCause::kExecution:
+      return "execution (keeps the turn without noise)";
+    case LossCause::kPosition:
+      return "position (no straight-in shot left)";
+    case LossCause::kSelection:
+      return "selection (fails without noise)";
+  }
+  return "?";
+}
 
 std::uint64_t evalGameSeed(std::uint64_t seed, int game) {
   return splitmix(splitmix(seed) + static_cast<std::uint64_t>(game));
@@ -194,6 +241,9 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       return true;
     }
     if (!lost[r.shooter]) s.first_loss = classify(r);
+    if (r.report.physics_executed && !r.timed_out && r.state_before != nullptr) {
+      ++s.loss_causes[static_cast<int>(lossCause(r, lo.ruleset))];
+    }
     lost[r.shooter] = true;
     return r.shooter != stop_at_turn_loss_of;
   };

@@ -301,3 +301,21 @@ TEST_CASE("eval commands reject bad flags with a clear message", "[eval]") {
   CHECK(help.status == 0);
   CHECK(help.output.find("--clock") != std::string::npos);
 }
+
+TEST_CASE("lost turns are split by cause; without noise none is blamed on execution", "[eval]") {
+  cli::EvalOptions o = quiet("greedy", 16, 2);
+  o.noise = 0.0;
+  // The noise-free replay of a noise-free shot is the shot itself (deterministic physics), so it
+  // loses the turn again: no lost turn can be an execution failure.
+  const cli::OffBreakResult none = cli::evalOffBreak(o);
+  CHECK(none.loss_causes[static_cast<int>(cli::LossCause::kExecution)] == 0);
+  const int lost = none.shots - none.kept;
+  // Every lost turn with an executed shot has a cause (a concession executes no shot).
+  CHECK(none.loss_causes[1] + none.loss_causes[2] ==
+        lost - none.losses[static_cast<int>(cli::TurnLoss::kConceded)]);
+  CHECK(lost > 0);
+  // With noise some shots that would have worked fail.
+  o.noise = 1.0;
+  const cli::OffBreakResult full = cli::evalOffBreak(o);
+  CHECK(full.loss_causes[static_cast<int>(cli::LossCause::kExecution)] > 0);
+}
