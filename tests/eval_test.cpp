@@ -248,10 +248,8 @@ TEST_CASE("the stored breaks re-measured on a fresh seed lie within their confid
         &agent::storedBreak(rules::GameType::kEightBall, 1.0));
 }
 
-TEST_CASE(
-    "the break search is deterministic and no worse than FastFiz's default on its own "
-    "validation set",
-    "[eval][break]") {
+TEST_CASE("the break search is deterministic and its measure tells a dead break from a live one",
+          "[eval][break]") {
   agent::BreakSearchOptions o;
   o.particles = 4;
   o.iterations = 2;
