@@ -1,6 +1,7 @@
 # cli: the `ghostball` tools executable, over a small library the tests use too.
 add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp
-  analyze.cpp eval_runner.cpp eval_commands.cpp eval_positions.cpp eval_break.cpp)
+  analyze.cpp eval_runner.cpp eval_report.cpp eval_offbreak.cpp eval_match.cpp eval_runout.cpp
+  eval_positions.cpp eval_break.cpp)
 target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   nlohmann_json::nlohmann_json

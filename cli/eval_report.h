@@ -1,0 +1,26 @@
+// Formatting shared by the eval commands' tables and JSON (cli/eval_*.cpp only).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/eval.h"
+
+namespace ghostball::cli::report {
+
+double secondsSince(std::chrono::steady_clock::time_point t0);
+std::string pct(double x);                       // "43.5%"
+std::string withCi(const agent::Proportion& p);  // "87 / 200  43.5%  [36.8%, 50.4%] 95% CI"
+std::string timeLine(const TimeStats& t);        // median, p90, max in ms
+std::string setting(const EvalOptions& o, int jobs_used);  // noise, seed, ruleset, clock, jobs
+int jobsUsed(const EvalOptions& o, int count);
+void addCauses(int (&to)[kLossCauses], const int (&from)[kLossCauses]);
+void printCauses(std::ostream& os, const std::string& indent, const int (&c)[kLossCauses]);
+nlohmann::json causesJson(const int (&c)[kLossCauses]);
+nlohmann::json timeJson(const TimeStats& t);
+nlohmann::json proportionJson(const agent::Proportion& p);
+nlohmann::json optionsJson(const EvalOptions& o);
+
+}  // namespace ghostball::cli::report
