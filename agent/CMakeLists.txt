@@ -13,6 +13,10 @@ add_library(ghostball_agent
   shots/step_tree.cpp
   position/pixel_rating.cpp
   break/stored_break.cpp
+  inverse/motion_inverse.cpp
+  inverse/shot_inverse.cpp
+  inverse/collision_inverse.cpp
+  inverse/rail_inverse.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
