@@ -17,6 +17,7 @@ add_library(ghostball_agent
   inverse/shot_inverse.cpp
   inverse/collision_inverse.cpp
   inverse/rail_inverse.cpp
+  inverse/round_trip.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
@@ -29,5 +30,10 @@ target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
 # Pixelwise position rating benchmark (issue 5): median time of a 1 cm grid.
 add_executable(position_bench position/position_bench.cpp)
 target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
+
+# Inverse-physics round trips (issue 8 item 1): per inverse, the fraction re-simulating to within
+# 1 mm of the target and the median time per call.
+add_executable(inverse_bench inverse/inverse_bench.cpp)
+target_link_libraries(inverse_bench PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)

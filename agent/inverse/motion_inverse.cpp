@@ -1,6 +1,7 @@
 #include "agent/inverse/motion_inverse.h"
 
 #include <cmath>
+#include <limits>
 
 #include "physics/constants.h"
 
@@ -105,20 +106,29 @@ std::optional<SlidingReach> reachSliding(Vec2 target, const BallMotion& at_targe
   if (!(u_norm >= kStill)) return std::nullopt;  // rolling (or NaN) at the target
   const Vec2 h = u / u_norm;
   // target = v_D t + ½ μs g t² û (eqs. 3.26–3.28 with v_A = v_D + μs g t û): along û,
-  // ½ μs g t² + (v_D·û) t − target·û = 0, whose positive root is the only candidate.
+  // ½ μs g t² + (v_D·û) t − target·û = 0. Both roots can be positive (a ball whose slip opposes
+  // its motion); the perpendicular miss decides between them.
   const double p = dot(at_target.vel, h);
   const double q = dot(target, h);
   const double disc = p * p + 2.0 * kSlideDecel * q;
   if (!(disc >= 0.0)) return std::nullopt;
   const double root = std::sqrt(disc);
-  // The cancellation-free form of (−p + √disc)/(μs g).
-  const double t = p >= 0.0 ? 2.0 * q / (p + root) : (root - p) / kSlideDecel;
-  if (!(t > 0.0) || !std::isfinite(t)) return std::nullopt;
-  const Vec2 miss = target - at_target.vel * t - h * (0.5 * kSlideDecel * t * t);
+  // The roots without cancellation: one from the formula, the other from their product.
+  const double first = p >= 0.0 ? (-p - root) / kSlideDecel : (root - p) / kSlideDecel;
+  const double second = first != 0.0 ? -2.0 * q / (kSlideDecel * first) : 0.0;
   SlidingReach out;
-  out.time = t;
-  out.residual_m = norm(miss);
+  out.residual_m = std::numeric_limits<double>::infinity();
+  for (const double t : {first, second}) {
+    if (!(t > 0.0) || !std::isfinite(t)) continue;
+    const Vec2 miss = target - at_target.vel * t - h * (0.5 * kSlideDecel * t * t);
+    const double residual = norm(miss);
+    if (residual < out.residual_m || (residual == out.residual_m && t < out.time)) {
+      out.residual_m = residual;
+      out.time = t;
+    }
+  }
   if (!(out.residual_m <= tolerance_m)) return std::nullopt;
+  const double t = out.time;
   out.start.vel = at_target.vel + h * (kSlideDecel * t);
   const double wz = at_target.spin.z;
   out.start.spin = {at_target.spin.x + kSlideSpinRate * t * h.y,
@@ -168,7 +178,7 @@ std::optional<RollingReach> reachRolling(Vec2 target, Vec2 direction, double spe
   RollingReach out;
   out.roll_start = b;
   out.rolling_time = rolling_time;
-  const Vec2 wb = perpLeft(vb) * (-1.0 / kBallRadius);  // natural roll: u_B = 0
+  const Vec2 wb = perpLeft(vb) / kBallRadius;  // natural roll: u_B = v_B + R ẑ×ω_B = 0
   // Sliding from the start to B ends with u = 0, so u_A = (7/2) μs g t û and
   // B = v_B t + ½ μs g t² û: t solves h(t) = ½ μs g t² − |B − v_B t| = 0.
   const double b_norm = norm(b);
@@ -216,7 +226,7 @@ std::optional<RollingReach> reachRollingLeastSlip(Vec2 target, Vec2 direction, d
     const auto r = reachRolling(target, direction, speed, tr);
     return r ? r->sliding_time : 1e300;
   };
-  constexpr int kSamples = 24;
+  constexpr int kSamples = 16;
   int best = 0;
   double best_slip = 1e300;
   for (int i = 0; i <= kSamples; ++i) {
@@ -234,7 +244,8 @@ std::optional<RollingReach> reachRollingLeastSlip(Vec2 target, Vec2 direction, d
   double x2 = lo + kGolden * (hi - lo);
   double f1 = slip(x1);
   double f2 = slip(x2);
-  for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+  // Every member of the family is exact: the minimum only needs to be located roughly.
+  for (int i = 0; i < 60 && hi - lo > 1e-6 * t_max; ++i) {
     if (f1 < f2) {
       hi = x2;
       x2 = x1;

@@ -126,6 +126,16 @@ StrikeSolutions shotsForCueMotionAt(Vec2 vel, Vec2 spin_xy, double theta) {
   return solveAtElevation(f->speed, f->phi_deg, f->w_along, f->w_left, w_z, t);
 }
 
+StrikeSolutions shotsForCueMotionLowest(Vec2 vel, Vec2 spin_xy, double theta_min) {
+  if (!std::isfinite(theta_min)) return {};
+  for (double theta = std::fmax(0.0, theta_min); theta < physics::kMaxThetaDegrees - 0.5;
+       theta += 1.0) {
+    const StrikeSolutions s = shotsForCueMotionAt(vel, spin_xy, theta);
+    if (s.count > 0) return s;
+  }
+  return {};
+}
+
 Vec2 haltingOffset(const ShotParams& shot) {
   return haltingOffset(strikeMotion(shot));
 }

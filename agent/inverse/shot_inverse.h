@@ -55,6 +55,10 @@ StrikeSolutions shotsForCueMotion(const BallMotion& start, double theta_if_free 
 // ω_along ≠ 0 (a curving, massé path) needs theta > 0.
 StrikeSolutions shotsForCueMotionAt(Vec2 vel, Vec2 spin_xy, double theta);
 
+// shotsForCueMotionAt at the lowest elevation from `theta_min` up in whole-degree steps (to
+// 69°) that has a solution: more elevation needs less side offset for the same curve.
+StrikeSolutions shotsForCueMotionLowest(Vec2 vel, Vec2 spin_xy, double theta_min = 5.0);
+
 // Where the cue ball struck with `shot` halts if it meets nothing (eq. 3.37): offset (m)
 // and its length.
 Vec2 haltingOffset(const ShotParams& shot);
