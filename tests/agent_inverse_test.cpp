@@ -121,6 +121,22 @@ TEST_CASE("inverse: thesis figure 3.4 (sliding reach) on our forward model", "[i
   CHECK(reach->time == Approx(ts / 2.0).epsilon(1e-12));
   CHECK(dist(reach->start.vel, start.vel) < 1e-12);
   CHECK(dist(reach->start.spin, start.spin) < 1e-9);
+  // From D, v_D and the slip's size alone the same start comes back, and the spin at D.
+  const auto by_slip = reachSlidingWithSlip(d.offset, d.motion.vel, norm(slipOf(d.motion)));
+  REQUIRE(by_slip.has_value());
+  CHECK(by_slip->time == Approx(ts / 2.0).epsilon(1e-12));
+  CHECK(dist(by_slip->start.vel, start.vel) < 1e-12);
+  CHECK(dist(Vec2{by_slip->start.spin.x, by_slip->start.spin.y}, Vec2{start.spin.x, start.spin.y}) <
+        1e-9);
+  CHECK(dist(Vec2{by_slip->spin_at_target.x, by_slip->spin_at_target.y},
+             Vec2{d.motion.spin.x, d.motion.spin.y}) < 1e-9);
+  // A different slip at D: the same path (position and velocity at D), another spin.
+  const auto more = reachSlidingWithSlip(d.offset, d.motion.vel, 2.0 * norm(slipOf(d.motion)));
+  REQUIRE(more.has_value());
+  const MotionAt there = freeMotionAfter(more->start, more->time);
+  CHECK(dist(there.offset, d.offset) < 1e-12);
+  CHECK(dist(there.motion.vel, d.motion.vel) < 1e-12);
+  CHECK(norm(slipOf(there.motion)) == Approx(2.0 * norm(slipOf(d.motion))).epsilon(1e-9));
   // The thesis's Newton on eq. 3.32 (with the code's spin sign) lands on the same time.
   const auto newton = thesisSlidingTime(d.offset, d.motion, ts / 4.0);
   REQUIRE(newton.has_value());
@@ -343,6 +359,8 @@ TEST_CASE("inverse: bad input gets no answer and no crash", "[inverse]") {
   CHECK_FALSE(reachRolling({0.3, 0.0}, {0.0, 0.0}, 1.0, 0.1).has_value());
   CHECK_FALSE(reachRolling({0.3, 0.0}, {1.0, 0.0}, kNaN, 0.1).has_value());
   CHECK_FALSE(reachRolling({0.3, 0.0}, {1.0, 0.0}, 1.0, -0.1).has_value());
+  CHECK_FALSE(reachSlidingWithSlip({0.3, 0.0}, {1.0, 0.0}, -0.1).has_value());
+  CHECK_FALSE(reachSlidingWithSlip({0.3, 0.0}, {0.0, 0.0}, 0.1).has_value());
   // Object ball asked to move backwards, or with more throw than friction gives.
   CHECK_FALSE(cueForObjectExit({{-1.0, 0.0}, {}}).has_value());
   CHECK_FALSE(cueForObjectExit({{1.0, 0.02}, {}}).has_value());
@@ -364,7 +382,7 @@ TEST_CASE("inverse: bad input gets no answer and no crash", "[inverse]") {
 TEST_CASE("inverse: seeded round trips re-simulate to within 1 mm", "[inverse]") {
   // The bar (issue 8): per inverse, the fraction of round trips that re-simulate to within
   // 1 mm of the target. Exact inverses must get every case; the chain through the cue with
-  // the rolling family is limited by what a cue can strike.
+  // the rolling family is limited by what a cue can strike and by cushions on the new path.
   for (int k = 0; k < kRoundTripCount; ++k) {
     const auto which = static_cast<RoundTrip>(k);
     const RoundTripStats s = runRoundTrip(which, 150, 20261214u + static_cast<unsigned>(k));
@@ -372,7 +390,7 @@ TEST_CASE("inverse: seeded round trips re-simulate to within 1 mm", "[inverse]")
                 << s.within_1mm << ", worst " << s.worst_m << " m");
     CHECK(s.cases == 150);
     if (which == RoundTrip::kRollingShot) {
-      CHECK(s.within_1mm >= 0.75 * s.cases);
+      CHECK(s.within_1mm >= 0.95 * s.cases);
     } else if (which == RoundTrip::kSpeedToArrive) {
       // Some random (distance, speed) pairs are unreachable: a draw path that turns back never
       // gets to the distance that slowly (checked by hand for this seed's one case).

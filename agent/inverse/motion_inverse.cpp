@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "physics/constants.h"
 
@@ -17,6 +18,7 @@ constexpr double kSlideSpinRate = 5.0 * kSlideDecel / (2.0 * kBallRadius);
 constexpr double kSpinDecay = 5.0 * physics::kMuSpinning * physics::kGravity / (2.0 * kBallRadius);
 constexpr double kSlideSpinDecay = physics::kSlidingSpinDecayFactor * kSpinDecay;
 constexpr double kStill = physics::kVelocityEpsilon;  // m/s, the classification threshold
+constexpr double kPiOver3 = physics::kPi / 3.0;
 
 Vec2 perpLeft(Vec2 v) {
   return {-v.y, v.x};
@@ -44,6 +46,66 @@ MotionAt rollFor(const BallMotion& m, double t) {
     out.motion.spin = {0.0, 0.0, decayed(m.spin.z, kSpinDecay * t)};
   }
   return out;
+}
+
+// The smallest t > 0 with h(t) = ½ μs g t² − |d − v t| = 0 (d ≠ 0). h has the sign of the
+// quartic q(t) = (½ μs g t²)² − |d − v t|², negative at 0, whose turning points (roots of the
+// cubic q') split t > 0 into pieces where it is monotone: the first piece whose end has q ≥ 0
+// holds the root, found there by safeguarded Newton on h.
+std::optional<double> firstSlideTime(Vec2 d, Vec2 v) {
+  const auto h = [&](double t) { return 0.5 * kSlideDecel * t * t - norm(d - v * t); };
+  // q'(t) = μs² g² t³ − 2|v|² t + 2 d·v: t³ + p t + r = 0.
+  const double a4 = kSlideDecel * kSlideDecel;
+  const double p = -2.0 * normSquared(v) / a4;
+  const double r = 2.0 * dot(d, v) / a4;
+  double ends[4];
+  int n = 0;
+  const double disc = -(4.0 * p * p * p + 27.0 * r * r);
+  if (disc > 0.0) {  // three real turning points (p < 0): the trigonometric solution
+    const double m = 2.0 * std::sqrt(-p / 3.0);
+    const double arg = std::fmax(-1.0, std::fmin(1.0, 3.0 * r / (p * m)));
+    const double phi = std::acos(arg) / 3.0;
+    for (int k = 0; k < 3; ++k) {
+      const double t = m * std::cos(phi - 2.0 * kPiOver3 * k);
+      if (t > 0.0) ends[n++] = t;
+    }
+  } else {  // one real turning point: Cardano
+    const double s = std::sqrt(std::fmax(0.0, r * r / 4.0 + p * p * p / 27.0));
+    const double t = std::cbrt(-r / 2.0 + s) + std::cbrt(-r / 2.0 - s);
+    if (t > 0.0) ends[n++] = t;
+  }
+  if (n == 2 && ends[1] < ends[0]) std::swap(ends[0], ends[1]);
+  // Beyond the last turning point q only grows: an end where h > 0 by doubling.
+  double last = std::sqrt(2.0 * norm(d) / kSlideDecel);
+  for (int i = 0; i < n; ++i) last = std::fmax(last, ends[i]);
+  for (int i = 0; i < 80 && !(h(last) > 0.0); ++i) last *= 2.0;
+  if (!(h(last) > 0.0)) return std::nullopt;
+  ends[n++] = last;
+  double lo = 0.0;
+  double hi = -1.0;
+  for (int i = 0; i < n; ++i) {
+    if (h(ends[i]) >= 0.0) {
+      hi = ends[i];
+      break;
+    }
+    lo = ends[i];
+  }
+  if (hi < 0.0) return std::nullopt;
+  double t = hi;
+  for (int i = 0; i < 100; ++i) {
+    const double f = h(t);
+    (f > 0.0 ? hi : lo) = t;
+    if (f == 0.0) break;
+    const Vec2 miss = d - v * t;
+    const double miss_norm = norm(miss);
+    const double df = kSlideDecel * t + (miss_norm > 0.0 ? dot(miss, v) / miss_norm : 0.0);
+    double next = df > 0.0 ? t - f / df : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
+    const bool done = std::fabs(next - t) < 1e-15 * (1.0 + t) || hi - lo < 1e-15 * (1.0 + t);
+    t = next;
+    if (done) break;
+  }
+  return t;
 }
 
 }  // namespace
@@ -175,45 +237,44 @@ std::optional<RollingReach> reachRolling(Vec2 target, Vec2 direction, double spe
   const Vec2 b =
       target - dir * (speed * rolling_time + 0.5 * kRollDecel * rolling_time * rolling_time);
   if (!(norm(vb) >= kStill)) return std::nullopt;
+  // Rolling at B is sliding there with zero slip.
+  const auto slide = reachSlidingWithSlip(b, vb, 0.0);
+  if (!slide) return std::nullopt;
   RollingReach out;
+  out.start = slide->start;
   out.roll_start = b;
+  out.sliding_time = slide->time;
   out.rolling_time = rolling_time;
-  const Vec2 wb = perpLeft(vb) / kBallRadius;  // natural roll: u_B = v_B + R ẑ×ω_B = 0
-  // Sliding from the start to B ends with u = 0, so u_A = (7/2) μs g t û and
-  // B = v_B t + ½ μs g t² û: t solves h(t) = ½ μs g t² − |B − v_B t| = 0.
-  const double b_norm = norm(b);
-  if (b_norm < 1e-12) {
-    out.start = {vb, {wb.x, wb.y, 0.0}};
-    return out;
+  return out;
+}
+
+std::optional<SlipReach> reachSlidingWithSlip(Vec2 target, Vec2 vel_at_target, double slip) {
+  if (!(slip >= 0.0) || !std::isfinite(slip)) return std::nullopt;
+  const Vec2 vd = vel_at_target;
+  if (!(norm(vd) >= kStill) || !std::isfinite(norm(vd)) || !std::isfinite(norm(target)))
+    return std::nullopt;
+  SlipReach out;
+  const double d_norm = norm(target);
+  Vec2 h_dir;
+  double t = 0.0;
+  if (d_norm < 1e-12) {
+    // Already there: no sliding before the target, the slip direction is the caller's v.
+    if (slip > 0.0) return std::nullopt;
+  } else {
+    // u keeps its direction û while sliding (spec §4), so target = v_D t + ½ μs g t² û:
+    // t solves h(t) = ½ μs g t² − |target − v_D t| = 0, and û = (target − v_D t) / (½ μs g t²).
+    const auto first = firstSlideTime(target, vd);
+    if (!first) return std::nullopt;
+    t = *first;
+    h_dir = (target - vd * t) / (0.5 * kSlideDecel * t * t);
   }
-  const auto h = [&](double t) { return 0.5 * kSlideDecel * t * t - norm(b - vb * t); };
-  double lo = 0.0;
-  double hi = std::sqrt(2.0 * b_norm / kSlideDecel);
-  for (int i = 0; i < 60 && h(hi) <= 0.0; ++i) hi *= 2.0;
-  if (!(h(hi) > 0.0)) return std::nullopt;
-  double t = hi;
-  for (int i = 0; i < 100; ++i) {
-    const double f = h(t);
-    if (f > 0.0) {
-      hi = t;
-    } else {
-      lo = t;
-    }
-    const Vec2 miss = b - vb * t;
-    const double miss_norm = norm(miss);
-    const double df = kSlideDecel * t + (miss_norm > 0.0 ? dot(miss, vb) / miss_norm : 0.0);
-    double next = df > 0.0 ? t - f / df : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
-    if (std::fabs(next - t) < 1e-15 * (1.0 + t) || hi - lo < 1e-15) {
-      t = next;
-      break;
-    }
-    t = next;
-  }
-  const Vec2 h_dir = (b - vb * t) / (0.5 * kSlideDecel * t * t);
-  out.sliding_time = t;
-  out.start.vel = vb + h_dir * (kSlideDecel * t);
-  out.start.spin = {wb.x + kSlideSpinRate * t * h_dir.y, wb.y - kSlideSpinRate * t * h_dir.x, 0.0};
+  // At the target u_D = slip · û, i.e. R ẑ×ω_D = u_D − v_D; before it ω is eq. 3.29's.
+  const Vec2 spin_term = (h_dir * slip - vd) / kBallRadius;  // = ẑ×ω_D = (−ω_Dy, ω_Dx)
+  out.spin_at_target = {spin_term.y, -spin_term.x, 0.0};
+  out.time = t;
+  out.start.vel = vd + h_dir * (kSlideDecel * t);
+  out.start.spin = {out.spin_at_target.x + kSlideSpinRate * t * h_dir.y,
+                    out.spin_at_target.y - kSlideSpinRate * t * h_dir.x, 0.0};
   return out;
 }
 

@@ -65,12 +65,28 @@ std::optional<SlidingReach> reachSliding(Vec2 target, const BallMotion& at_targe
 // Returns the time or nullopt if it does not converge.
 std::optional<double> thesisSlidingTime(Vec2 target, const BallMotion& at_target, double t0);
 
+// --- §3.2.1.1 without the over-determination: reach `target` with velocity `vel_at_target`
+// while sliding, still slipping there at `slip` m/s (0: it starts rolling exactly there). The
+// path depends only on the target and v_D, not on the slip: |target − v_D t| = ½ μs g t²
+// (safeguarded Newton), û = unit(target − v_D t); the slip then fixes the spin at the target,
+// u_D = slip · û, and the start's. ωz is free (returned 0). The one-parameter family a
+// planner chooses from when the cue ball must meet a ghost ball at a given velocity.
+struct SlipReach {
+  BallMotion start;
+  Vec3 spin_at_target;  // rad/s (z left 0)
+  double time = 0.0;    // s
+};
+std::optional<SlipReach> reachSlidingWithSlip(Vec2 target, Vec2 vel_at_target, double slip);
+
 // --- §3.2.1.2: reach `target` rolling along `direction` (unit) at `speed` (m/s, may be 0 to
 // halt there). The solutions form a one-parameter family (the thesis's own worked example,
 // table 3.1, finds a different one from the shot it started from), so the parameter is
 // explicit: the ball rolls for `rolling_time` s before the target, starting to roll at
-// `roll_start`; the sliding time t before that solves ½ μs g t² = |B − v_B t| (the thesis's
-// f and g of eqs. 3.35–3.36 reduce to this once u(τs) = 0 is used), by safeguarded Newton.
+// `roll_start` = B, reached by reachSlidingWithSlip(B, v_B, 0). Why one parameter: with eqs.
+// 3.27 and 3.29, u_A = (7/t)(B − v_B t), so the thesis's f (eq. 3.35) is parallel to û with
+// length |B − v_B t| − ½ μs g t², and its g (eq. 3.36) is 2|B − v_B t|/(μs g t) − t: both
+// vanish on the same curve ½ μs g t² = |B − v_B t| in (t_D, t). Its 2-D Newton has a singular
+// Jacobian there and stops wherever it meets the curve.
 struct RollingReach {
   BallMotion start;
   Vec2 roll_start;            // B, offset (m)

@@ -134,7 +134,8 @@ bool tripMotion(RoundTrip which, physics::Simulator& sim, physics::Rng& rng, Eve
                 RoundTripStats& stats) {
   physics::ShotParams shot;
   if (!loneShot(sim, rng, log, shot)) return false;
-  const bool sliding = which == RoundTrip::kSliding || which == RoundTrip::kSlidingShot;
+  const bool sliding = which == RoundTrip::kSliding || which == RoundTrip::kSlidingSlip ||
+                       which == RoundTrip::kSlidingShot;
   if (!sliding &&
       (log[1].type != EventType::kStateChange || log[1].ball1_after.state != BallState::kRolling))
     return false;
@@ -148,7 +149,11 @@ bool tripMotion(RoundTrip which, physics::Simulator& sim, physics::Rng& rng, Eve
   const Vec2 rest_target = restOf(*at);
   std::optional<BallMotion> start;
   double travel = 0.0;
-  if (sliding) {
+  if (which == RoundTrip::kSlidingSlip) {
+    const double slip = norm(slipOf(motionOf(*at)));
+    const auto r = timed(stats, [&] { return reachSlidingWithSlip(target, at->vel, slip); });
+    if (r) start = r->start, travel = r->time;
+  } else if (sliding) {
     const auto r = timed(stats, [&] { return reachSliding(target, motionOf(*at)); });
     if (r) start = r->start, travel = r->time;
   } else {
@@ -186,6 +191,17 @@ bool tripMotion(RoundTrip which, physics::Simulator& sim, physics::Rng& rng, Eve
   Ball again = ballAt(kCentre, *start);
   advanceLone(again, travel);
   const double miss_point = norm(again.pos - at->pos);
+  if (which == RoundTrip::kSlidingSlip) {
+    // What this inverse promises is D, v_D and the slip's size, not its direction: an earlier
+    // root of its equation is as valid and has another rest point. Velocity errors count as
+    // the metres they would make in 1 s.
+    constexpr double kSecond = 1.0;  // s
+    const double miss_vel = norm(again.vel - at->vel) * kSecond;
+    const double miss_slip =
+        std::fabs(norm(slipOf(motionOf(again))) - norm(slipOf(motionOf(*at)))) * kSecond;
+    Recorder{stats}.solved(std::max(miss_point, std::max(miss_vel, miss_slip)));
+    return true;
+  }
   const double miss_rest = norm(restOf(again) - rest_target);
   Recorder{stats}.solved(std::max(miss_point, miss_rest));
   return true;
@@ -454,6 +470,8 @@ std::string_view roundTripName(RoundTrip which) {
       return "reachSliding (3.2.1.1)";
     case RoundTrip::kRolling:
       return "reachRollingLeastSlip (3.2.1.2)";
+    case RoundTrip::kSlidingSlip:
+      return "reachSlidingWithSlip (3.2.1.1)";
     case RoundTrip::kRollingGiven:
       return "reachRolling, given t_D (3.2.1.2)";
     case RoundTrip::kHalting:
@@ -507,6 +525,7 @@ RoundTripStats runRoundTrip(RoundTrip which, int cases, std::uint64_t seed) {
       case RoundTrip::kSliding:
       case RoundTrip::kRolling:
       case RoundTrip::kRollingGiven:
+      case RoundTrip::kSlidingSlip:
       case RoundTrip::kSlidingShot:
       case RoundTrip::kRollingShot:
         tripMotion(which, sim, rng, log, stats);

@@ -3,7 +3,8 @@
 // them with timings). Each trip simulates random parameters forward with physics::Simulator
 // (or, below a shot, physics's own advance / resolve* functions, which the simulator is made
 // of), inverts from the observed state, re-simulates the inverted answer the same way and
-// measures how far the re-simulated ball ends from the target.
+// measures how far the re-simulated ball ends from the target: for the motion inverses both
+// the target point and the rest point the target's velocities lead to (so velocities count).
 //
 // Test/benchmark support, not planner code: it allocates (event logs, timing samples).
 #pragma once
@@ -32,6 +33,7 @@ struct RoundTripStats {
 // The inverses, in the order inverse_bench prints them.
 enum class RoundTrip {
   kSliding,        // §3.2.1.1 reachSliding: a point on a sliding path
+  kSlidingSlip,    // §3.2.1.1 reachSlidingWithSlip from D, v_D, |u_D|: D, v_D and |u_D| again
   kRolling,        // §3.2.1.2 reachRollingLeastSlip: a point on the rolling part of a path
   kRollingGiven,   // §3.2.1.2 reachRolling with the original rolling time (the original start)
   kHalting,        // §3.2.1.3 haltingOffset(shot) vs the simulated rest point
@@ -48,7 +50,7 @@ enum class RoundTrip {
   kSlidingShot,  // reachSliding → shotsForCueMotion
   kRollingShot,  // reachRollingLeastSlip → shotsForCueMotionLowest (from 5°)
 };
-inline constexpr int kRoundTripCount = 14;
+inline constexpr int kRoundTripCount = 15;
 std::string_view roundTripName(RoundTrip which);
 
 RoundTripStats runRoundTrip(RoundTrip which, int cases, std::uint64_t seed);
