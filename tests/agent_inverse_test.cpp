@@ -336,10 +336,21 @@ TEST_CASE("inverse: aiming the object ball allows for throw", "[inverse]") {
   ob.state = physics::BallState::kStationary;
   physics::resolveBallCollision(cue, ob);
   CHECK(dist(ob.vel, want) < 1e-12);
-  // Without allowing for throw (aiming the line of centres along `want`) it would miss by the
-  // throw angle.
-  CHECK(std::fabs(std::atan2(want.y, want.x) - std::atan2(aim->normal.y, aim->normal.x)) ==
-        Approx(std::fabs(aim->throw_angle)));
+  // Aiming the line of centres along `want` instead (no allowance for throw) sends the object
+  // ball off by about the throw angle.
+  const Vec2 naive_normal = want / norm(want);
+  const Vec2 naive_ghost = object - naive_normal * (2.0 * R);
+  const Vec2 naive_dir = (naive_ghost - cue_from) / norm(naive_ghost - cue_from);
+  const double cue_speed = norm(aim->cue_vel);
+  const Vec2 left{-naive_dir.y, naive_dir.x};
+  const Vec2 roll = left * (cue_speed / R);  // natural roll of the naive approach
+  physics::Ball naive_cue = looseBall(naive_ghost, {naive_dir * cue_speed, {roll.x, roll.y, 0.0}});
+  physics::Ball naive_ob;
+  naive_ob.pos = object;
+  naive_ob.state = physics::BallState::kStationary;
+  physics::resolveBallCollision(naive_cue, naive_ob);
+  const double off = std::atan2(naive_ob.vel.y, naive_ob.vel.x) - std::atan2(want.y, want.x);
+  CHECK(std::fabs(off) == Approx(std::fabs(aim->throw_angle)).epsilon(0.05));
 }
 
 TEST_CASE("inverse: bad input gets no answer and no crash", "[inverse]") {

@@ -47,8 +47,9 @@ Vec2 haltingOffset(const BallMotion& start);
 
 // --- §3.2.1.1: reach `target` (offset, m) while still sliding, with exactly `at_target`.
 // The slip at the target must be non-zero. Because û is constant, the component of
-// target − v_D t along û gives t in closed form (½ μs g t² + (v_D·û) t − D·û = 0); the
-// thesis's Newton iteration on eq. 3.32 converges to the same t (see the test). A target
+// target − v_D t along û gives t in closed form (½ μs g t² + (v_D·û) t − D·û = 0; of its two
+// roots the one with the smaller miss below is taken); the thesis's Newton iteration on
+// eq. 3.32 converges to the same t (see the test). A target
 // is consistent only if the perpendicular part of target − v_D t − ½ μs g t² û vanishes
 // (7 conditions, 6 unknowns): `residual_m` is its length, and targets whose residual
 // exceeds `tolerance_m` get nullopt. ωz at the start is only determined when ωz ≠ 0 at
@@ -67,8 +68,10 @@ std::optional<double> thesisSlidingTime(Vec2 target, const BallMotion& at_target
 
 // --- §3.2.1.1 without the over-determination: reach `target` with velocity `vel_at_target`
 // while sliding, still slipping there at `slip` m/s (0: it starts rolling exactly there). The
-// path depends only on the target and v_D, not on the slip: |target − v_D t| = ½ μs g t²
-// (safeguarded Newton), û = unit(target − v_D t); the slip then fixes the spin at the target,
+// path depends only on the target and v_D, not on the slip: the smallest t > 0 with
+// |target − v_D t| = ½ μs g t² (bracketed between the turning points of the squared equation,
+// a quartic, then safeguarded Newton), û = unit(target − v_D t); the slip then fixes the spin
+// at the target,
 // u_D = slip · û, and the start's. ωz is free (returned 0). The one-parameter family a
 // planner chooses from when the cue ball must meet a ghost ball at a given velocity.
 struct SlipReach {
