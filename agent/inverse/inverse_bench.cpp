@@ -1,6 +1,7 @@
 // inverse_bench: per inverse of agent/inverse, seeded round trips against the forward
 // simulator (see round_trip.h): cases, solved, the fraction whose re-simulation ends within
-// 1 mm of the target, the worst miss, and the median µs per inverse call.
+// 1 mm of the target, the worst miss, and the median µs per inverse call (for the two chain
+// rows, of the reach call only). Timings are wall-clock on a shared machine: note the load.
 //
 //   inverse_bench [--cases N] [--seed S]
 #include <cstdint>

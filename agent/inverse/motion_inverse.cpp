@@ -287,7 +287,7 @@ std::optional<RollingReach> reachRollingLeastSlip(Vec2 target, Vec2 direction, d
     const auto r = reachRolling(target, direction, speed, tr);
     return r ? r->sliding_time : 1e300;
   };
-  constexpr int kSamples = 16;
+  constexpr int kSamples = 10;
   int best = 0;
   double best_slip = 1e300;
   for (int i = 0; i <= kSamples; ++i) {
@@ -306,7 +306,7 @@ std::optional<RollingReach> reachRollingLeastSlip(Vec2 target, Vec2 direction, d
   double f1 = slip(x1);
   double f2 = slip(x2);
   // Every member of the family is exact: the minimum only needs to be located roughly.
-  for (int i = 0; i < 60 && hi - lo > 1e-6 * t_max; ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-4 * t_max; ++i) {
     if (f1 < f2) {
       hi = x2;
       x2 = x1;

@@ -111,12 +111,17 @@ struct Recorder {
   }
 };
 
+// Times `f` (a pure inverse call) over kTimedRepeats calls, so that the clock's own ~20 ns
+// do not dominate the fastest inverses; one sample per case, in µs per call.
+constexpr int kTimedRepeats = 8;
 template <typename F>
 auto timed(RoundTripStats& stats, F&& f) {
   const auto t0 = Clock::now();
   auto result = f();
+  for (int i = 1; i < kTimedRepeats; ++i) result = f();
   const auto t1 = Clock::now();
-  stats.call_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  stats.call_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() /
+                          kTimedRepeats);
   return result;
 }
 
