@@ -294,6 +294,33 @@ TEST_CASE("inverse: V0 for a halting or arrival distance", "[inverse]") {
   }
   CHECK(norm(freeMotionAfter(m, hi).motion.vel) == Approx(0.7).epsilon(1e-9));
   CHECK(speedToArriveWith(s.a, s.b, s.theta, 0.5, 0.0) == speedToHaltAt(s.a, s.b, s.theta, 0.5));
+
+  // A massé-draw path that goes out, turns back a little and out again (found by the round
+  // trips): the only V0 arrives just before the first turn, where the speed is briefly right.
+  const ShotParams curl{-7.6560014615176817, -8.2505023072178467, 39.929816881194711, 0.0, 1.0};
+  const double far = 0.44154214477166537;
+  const double slow = 0.19957435114774852;
+  const auto vc = speedToArriveWith(curl.a, curl.b, curl.theta, far, slow);
+  REQUIRE(vc.has_value());
+  ShotParams curled = curl;
+  curled.v = *vc;
+  const BallMotion mc = strikeMotion(curled);
+  // First time `far` out: a 0.1 ms scan, then bisection.
+  double t0 = 0.0;
+  double t1 = -1.0;
+  for (double t = 1e-4; t < movingTime(mc); t += 1e-4) {
+    if (norm(freeMotionAfter(mc, t).offset) >= far) {
+      t1 = t;
+      break;
+    }
+    t0 = t;
+  }
+  REQUIRE(t1 > 0.0);
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (t0 + t1);
+    (norm(freeMotionAfter(mc, mid).offset) < far ? t0 : t1) = mid;
+  }
+  CHECK(norm(freeMotionAfter(mc, t1).motion.vel) == Approx(slow).epsilon(1e-9));
 }
 
 TEST_CASE("inverse: the collision mirror equals physics::resolveBallCollision", "[inverse]") {
@@ -404,8 +431,8 @@ TEST_CASE("inverse: seeded round trips re-simulate to within 1 mm", "[inverse]")
       CHECK(s.within_1mm >= 0.95 * s.cases);
     } else if (which == RoundTrip::kSpeedToArrive) {
       // Some random (distance, speed) pairs are unreachable: a draw path that turns back never
-      // gets to the distance that slowly (checked by hand for this seed's one case).
-      CHECK(s.solved >= 0.97 * s.cases);
+      // gets to the distance that slowly. A scan over V0 must confirm each one.
+      CHECK(s.solved + s.confirmed_unsolvable == s.cases);
       CHECK(s.within_1mm == s.solved);
     } else {
       CHECK(s.solved == s.cases);

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
                 s.medianMicroseconds());
     if (static_cast<RoundTrip>(k) == RoundTrip::kShot)
       std::printf("  (two b roots: %d)", s.two_roots);
+    if (static_cast<RoundTrip>(k) == RoundTrip::kSpeedToArrive)
+      std::printf("  (unsolved, no V0 on a scan either: %d)", s.confirmed_unsolvable);
     std::printf("\n");
   }
   return 0;

@@ -267,6 +267,38 @@ bool tripSpeedToHalt(physics::Simulator& sim, physics::Rng& rng, EventLog& log,
   return true;
 }
 
+// For a case speedToArriveWith gave up on: true if no V0 in (0, 10] on a 0.5 mm/s grid has a
+// first-arrival speed at `distance` that crosses `speed` continuously (steps under 1 cm/s; a
+// path that turns back makes the arrival speed jump). The path scales as V0² and its speeds
+// as V0, so one finely sampled V0 = 1 path answers for every V0.
+bool noSpeedArrives(const physics::ShotParams& shot, double distance, double speed) {
+  const BallMotion unit = strikeMotion({shot.a, shot.b, shot.theta, 0.0, 1.0});
+  const double end = movingTime(unit);
+  constexpr int kPathSamples = 20000;
+  std::vector<double> farthest(kPathSamples + 1);  // running maximum of the distance out
+  std::vector<double> vel(kPathSamples + 1);
+  double so_far = 0.0;
+  for (int i = 0; i <= kPathSamples; ++i) {
+    const MotionAt m = freeMotionAfter(unit, end * i / kPathSamples);
+    so_far = std::max(so_far, norm(m.offset));
+    farthest[i] = so_far;
+    vel[i] = norm(m.motion.vel);
+  }
+  const auto arrival = [&](double v0) {  // speed at the first sample `distance` out, or −1
+    const auto it = std::lower_bound(farthest.begin(), farthest.end(), distance / (v0 * v0));
+    return it == farthest.end() ? -1.0 : vel[static_cast<std::size_t>(it - farthest.begin())] * v0;
+  };
+  double previous = -1.0;
+  for (int k = 1; k <= 20000; ++k) {
+    const double a = arrival(0.0005 * k);
+    if (a >= 0.0 && previous >= 0.0 && (a - speed) * (previous - speed) <= 0.0 &&
+        std::fabs(a - previous) < 0.01)
+      return false;
+    previous = a;
+  }
+  return true;
+}
+
 bool tripSpeedToArrive(physics::Simulator& sim, physics::Rng& rng, EventLog& log,
                        RoundTripStats& stats) {
   physics::ShotParams shot = randomShot(rng, 1.0, 1.0);
@@ -275,19 +307,25 @@ bool tripSpeedToArrive(physics::Simulator& sim, physics::Rng& rng, EventLog& log
   ++stats.cases;
   const auto v =
       timed(stats, [&] { return speedToArriveWith(shot.a, shot.b, shot.theta, distance, speed); });
-  if (!v) return true;
+  if (!v) {
+    if (noSpeedArrives(shot, distance, speed)) ++stats.confirmed_unsolvable;
+    return true;
+  }
   shot.v = *v;
   if (!simulate(sim, loneCue(kCentre), shot, log)) return true;
-  // When does the simulated ball slow to `speed`? Bracket on a 1 ms grid, then bisect, and
-  // measure its distance from the start at that moment.
-  const auto speedAt = [&](double t) {
+  // When is the simulated ball `distance` from its start for the first time? Bracket on a 1 ms
+  // grid, then bisect; its speed there is what the inverse promised. A speed error counts as
+  // the metres it would make in 1 s (the speed need not fall monotonically: a curving
+  // sliding ball can slow and speed up again, so "where it slows to `speed`" is no measure).
+  const auto distanceAt = [&](double t) {
     const auto b = stateAt(log, kCueBall, t);
-    return b ? norm(b->vel) : 0.0;
+    return b ? norm(b->pos - kCentre) : 0.0;
   };
+  const double end = log.back().time;
   double lo = 0.0;
   double hi = -1.0;
-  for (double t = 1e-3; t < 60.0; t += 1e-3) {
-    if (speedAt(t) <= speed) {
+  for (double t = 1e-3; t < end + 1e-3; t += 1e-3) {
+    if (distanceAt(t) >= distance) {
       hi = t;
       break;
     }
@@ -296,12 +334,13 @@ bool tripSpeedToArrive(physics::Simulator& sim, physics::Rng& rng, EventLog& log
   if (hi < 0.0) return Recorder{stats}.solved(1e9), true;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (speedAt(mid) <= speed ? hi : lo) = mid;
+    (distanceAt(mid) >= distance ? hi : lo) = mid;
   }
   for (const auto& e : log)
     if ((e.type == EventType::kRailCollision || e.type == EventType::kPocketed) && e.time < hi)
       return --stats.cases, false;
-  Recorder{stats}.solved(std::fabs(norm(stateAt(log, kCueBall, hi)->pos - kCentre) - distance));
+  constexpr double kSecond = 1.0;  // s
+  Recorder{stats}.solved(std::fabs(norm(stateAt(log, kCueBall, hi)->vel) - speed) * kSecond);
   return true;
 }
 

@@ -20,11 +20,12 @@ namespace ghostball::agent::inverse {
 struct RoundTripStats {
   std::string_view name;
   int cases = 0;
-  int solved = 0;               // the inverse returned an answer
-  int within_1mm = 0;           // ... and its re-simulation ends within 1 mm of the target
-  int two_roots = 0;            // kShot: cases where both b roots were returned (and re-simulated)
-  double worst_m = 0.0;         // largest miss among the solved cases (m)
-  std::vector<double> call_us;  // µs per inverse call, one sample per case
+  int solved = 0;                // the inverse returned an answer
+  int within_1mm = 0;            // ... and its re-simulation ends within 1 mm of the target
+  int two_roots = 0;             // kShot: cases where both b roots were returned (and re-simulated)
+  int confirmed_unsolvable = 0;  // kSpeedToArrive: unsolved cases a V0 scan finds no answer for
+  double worst_m = 0.0;          // largest miss among the solved cases (m)
+  std::vector<double> call_us;   // µs per inverse call, one sample per case
 
   double medianMicroseconds() const;
   double fractionWithin() const { return cases > 0 ? double(within_1mm) / cases : 0.0; }
@@ -39,7 +40,7 @@ enum class RoundTrip {
   kHalting,        // §3.2.1.3 haltingOffset(shot) vs the simulated rest point
   kShot,           // §3.2.4 shotsForCueMotion: every returned b root re-simulated
   kSpeedToHalt,    // speedToHaltAt: the cue ball halts at the asked distance
-  kSpeedToArrive,  // speedToArriveWith: the cue ball is at the asked distance at that speed
+  kSpeedToArrive,  // speedToArriveWith: the cue ball's speed when it first is that far out
   kObjectAim,      // §3.2.2.1 aimForObjectVelocity: the object ball's rest point
   kObjectExit,     // §3.2.2.1 cueForObjectExit (collision frame): the object ball's rest point
   kCueBeforeHit,   // §3.2.2.2 cueBeforeHit: the cue ball's rest point after the hit

@@ -160,23 +160,70 @@ std::optional<double> speedToArriveWith(double a, double b, double theta, double
   const BallMotion unit = strikeMotion(ShotParams{a, b, theta, 0.0, 1.0});
   const double end = movingTime(unit);
   if (!(end > 0.0)) return std::nullopt;
-  // G(τ) = |r(τ)| u² − d |v(τ)|² on the V0 = 1 path: negative at τ = 0, |r_end| u² at rest.
+  // G(τ) = |r(τ)| u² − d |v(τ)|² on the V0 = 1 path is zero where the scaled ball is d out at
+  // speed u. Only times when |r| is at a new maximum ("records") are first arrivals, and a
+  // path that turns back (massé with draw) has several record stretches: the answer is the
+  // first sign change of G, from < 0 to ≥ 0, within one of them. Each peak of |r| is located
+  // by golden section, because G can be positive only in a narrow window just before it.
+  const auto reach = [&](double tau) { return norm(freeMotionAfter(unit, tau).offset); };
   const auto g = [&](double tau) {
     const MotionAt m = freeMotionAfter(unit, tau);
     return norm(m.offset) * speed * speed - distance * normSquared(m.motion.vel);
   };
-  constexpr int kScan = 64;
+  constexpr int kScan = 128;
+  double record = 0.0;     // m, the largest |r| so far
+  bool on_record = true;   // is the last sample at the record?
+  double last_tau = 0.0;   // s, the last time known to be at the record
+  double last_g = g(0.0);  // G there (< 0 at the start)
+  double prev_tau = 0.0;
   double lo = 0.0;
   double hi = -1.0;
-  double farthest = 0.0;  // m on the V0 = 1 path, before the bracket
-  for (int i = 1; i <= kScan; ++i) {
+  for (int i = 1; i <= kScan && hi < 0.0; ++i) {
     const double tau = end * i / kScan;
-    if (g(tau) >= 0.0) {
-      hi = tau;
-      break;
+    const double r = reach(tau);
+    if (r >= record) {
+      if (!on_record) {
+        // Back beyond the old record: where it is crossed starts a new record stretch.
+        double a0 = prev_tau;
+        double a1 = tau;
+        for (int k = 0; k < 100 && a1 - a0 > 1e-15 * end; ++k) {
+          const double mid = 0.5 * (a0 + a1);
+          (reach(mid) >= record ? a1 : a0) = mid;
+        }
+        last_tau = a1;
+        last_g = g(a1);
+        on_record = true;
+      }
+      const double gi = g(tau);
+      if (last_g < 0.0 && gi >= 0.0) lo = last_tau, hi = tau;
+      last_tau = tau;
+      last_g = gi;
+      record = r;
+    } else if (on_record) {
+      // |r| peaked between the previous sample and this one (or just before the previous).
+      double a0 = std::fmax(0.0, prev_tau - end / kScan);
+      double a1 = tau;
+      constexpr double kGolden = 0.6180339887498949;
+      double x1 = a1 - kGolden * (a1 - a0);
+      double x2 = a0 + kGolden * (a1 - a0);
+      double f1 = reach(x1);
+      double f2 = reach(x2);
+      for (int k = 0; k < 80 && a1 - a0 > 1e-13 * end; ++k) {
+        if (f1 > f2) {
+          a1 = x2, x2 = x1, f2 = f1, x1 = a1 - kGolden * (a1 - a0), f1 = reach(x1);
+        } else {
+          a0 = x1, x1 = x2, f1 = f2, x2 = a0 + kGolden * (a1 - a0), f2 = reach(x2);
+        }
+      }
+      const double peak = 0.5 * (a0 + a1);
+      if (peak > last_tau && reach(peak) >= record) {
+        const double gp = g(peak);
+        if (last_g < 0.0 && gp >= 0.0) lo = last_tau, hi = peak;
+        record = reach(peak);
+      }
+      on_record = false;
     }
-    lo = tau;
-    farthest = std::fmax(farthest, norm(freeMotionAfter(unit, tau).offset));
+    prev_tau = tau;
   }
   if (hi < 0.0) return std::nullopt;
   for (int i = 0; i < 200 && hi - lo > 1e-15 * end; ++i) {
@@ -184,7 +231,6 @@ std::optional<double> speedToArriveWith(double a, double b, double theta, double
     (g(mid) >= 0.0 ? hi : lo) = mid;
   }
   const MotionAt at = freeMotionAfter(unit, hi);
-  if (norm(at.offset) < farthest) return std::nullopt;  // passed `distance` before
   const double v_at = norm(at.motion.vel);
   if (!(v_at > 0.0)) return std::nullopt;
   const double v0 = speed / v_at;

@@ -73,9 +73,10 @@ std::optional<double> speedToHaltAt(double a, double b, double theta, double dis
 // The cue speed V0 (m/s) with which the cue ball struck with (a, b, θ) is `distance` m from
 // its start for the first time moving at `speed` m/s (sliding or rolling by then, whichever
 // the shot gives). speed = 0 is speedToHaltAt. Uses the same V0² scaling: on the V0 = 1 path
-// it solves |r(τ)| speed² = distance |v(τ)|² for the first τ (scan, then bisection).
-// nullopt if no V0 in [0, 10] does it, or if the ball would pass `distance` earlier (a
-// draw path that comes back).
+// it solves |r(τ)| speed² = distance |v(τ)|² at the first τ where |r| is at its running
+// maximum (a first arrival; a massé-draw path can turn back and out again). nullopt if no V0
+// in [0, 10] does it: the first-arrival speed jumps where a path turns back, so some
+// (distance, speed) pairs have no V0 at all.
 std::optional<double> speedToArriveWith(double a, double b, double theta, double distance,
                                         double speed);
 
