@@ -12,6 +12,10 @@ add_library(ghostball_agent
   shots/geometry.cpp
   shots/step_tree.cpp
   position/pixel_rating.cpp
+  position/convex_polygon.cpp
+  position/shape_zones.cpp
+  position/cue_path.cpp
+  position/crossing_zones.cpp
   break/stored_break.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
@@ -22,8 +26,12 @@ target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
 add_executable(shots_bench shots/shots_bench.cpp)
 target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
 
-# Pixelwise position rating benchmark (issue 5): median time of a 1 cm grid.
+# Position benchmark (issue 5): the pixelwise rating of a 1 cm grid and the shape zones.
 add_executable(position_bench position/position_bench.cpp)
 target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
+
+# Fits the shape zones' rating scale (aim_sigma_deg) to simulated direct shots under noise.
+add_executable(rating_calibration position/rating_calibration.cpp)
+target_link_libraries(rating_calibration PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)

@@ -14,6 +14,7 @@
 
 #include "agent/players.h"
 #include "physics/constants.h"
+#include "physics/simulator.h"
 #include "rules/game_codec.h"
 
 namespace ghostball::cli {
@@ -66,6 +67,78 @@ Vec2 mid(Vec2 a, Vec2 b) {
   return (a + b) * 0.5;
 }
 
+std::string points(const agent::position::ConvexPolygon& p) {
+  std::string s;
+  for (int i = 0; i < p.count; ++i) {
+    if (i > 0) s += ' ';
+    s += fmt(px(p[i].x)) + "," + fmt(py(p[i].y));
+  }
+  return s;
+}
+
+// Shape zones (figure 2.7): tinted in their ball's colour, more opaque the better rated, with
+// one "ball→pocket" tag at the best zone of each pair.
+void drawShapeZones(std::ostream& os, const agent::position::ShapeZones& zones) {
+  const auto& list = zones.zones();
+  os << "<g id=\"shape-zones\" stroke=\"#000000\" stroke-opacity=\"0.25\" "
+        "stroke-width=\"0.5\">\n";
+  for (const agent::position::ShapeZone& z : list) {
+    os << "<polygon points=\"" << points(z.polygon) << "\" fill=\"" << ballColour(z.ball)
+       << "\" fill-opacity=\"" << fmt(0.05 + 0.3 * z.rating) << "\"><title>ball " << int{z.ball}
+       << " " << physics::pocketName(z.pocket) << " rating " << std::setprecision(2) << std::fixed
+       << z.rating << " margin " << z.margin_deg << " deg</title></polygon>\n";
+  }
+  os << "</g>\n<g id=\"zone-tags\" font-size=\"10\" text-anchor=\"middle\">\n";
+  std::vector<bool> tagged(list.size(), false);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (tagged[i]) continue;
+    std::size_t best = i;
+    for (std::size_t k = i; k < list.size(); ++k) {
+      if (list[k].ball != list[i].ball || list[k].pocket != list[i].pocket) continue;
+      tagged[k] = true;
+      if (list[k].rating > list[best].rating) best = k;
+    }
+    const Vec2 c = list[best].centre;
+    os << "<text x=\"" << fmt(px(c.x)) << "\" y=\"" << fmt(py(c.y) + 3.0) << "\">"
+       << int{list[best].ball} << "&#8594;" << physics::pocketName(list[best].pocket)
+       << "</text>\n";
+  }
+  os << "</g>\n";
+}
+
+// The simulated cue path and its crossing zones (figures 2.9, 2.10): rhombi outlined, the
+// merged zones filled by rating, a cross at each zone's aiming point on the path.
+void drawCrossings(std::ostream& os, const agent::position::CuePath& path,
+                   const agent::position::CrossingZones* crossings) {
+  os << "<g id=\"cue-path\"><polyline fill=\"none\" stroke=\"#ffffff\" stroke-width=\"2\" "
+        "stroke-dasharray=\"6 3\" points=\"";
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    if (i > 0) os << ' ';
+    os << fmt(px(path.points[i].x)) << "," << fmt(py(path.points[i].y));
+  }
+  os << "\"/></g>\n";
+  if (crossings == nullptr) return;
+  os << "<g id=\"crossings\" fill=\"none\" stroke=\"#ff6a00\" stroke-width=\"1\">\n";
+  for (const agent::position::Rhombus& r : crossings->allRhombi()) {
+    os << "<polygon points=\"" << points(r.polygon) << "\" stroke-dasharray=\"2 2\"/>\n";
+  }
+  for (const agent::position::CrossingZone& z : crossings->zones()) {
+    os << "<g fill=\"#ff6a00\" fill-opacity=\"" << fmt(0.2 + 0.5 * z.rating)
+       << "\" stroke-width=\"1.5\"><title>crossing at " << std::setprecision(2) << std::fixed
+       << z.s_centre << " m, rating " << z.rating << "</title>\n";
+    for (int k = z.first; k < z.first + z.count; ++k) {
+      os << "<polygon points=\"" << points(crossings->rhombi()[static_cast<std::size_t>(k)].polygon)
+         << "\"/>\n";
+    }
+    const double x = px(z.centre.x);
+    const double y = py(z.centre.y);
+    os << "<path d=\"M" << fmt(x - 5) << "," << fmt(y - 5) << " L" << fmt(x + 5) << ","
+       << fmt(y + 5) << " M" << fmt(x - 5) << "," << fmt(y + 5) << " L" << fmt(x + 5) << ","
+       << fmt(y - 5) << "\" stroke=\"#000000\" stroke-width=\"2\"/>\n</g>\n";
+  }
+  os << "</g>\n";
+}
+
 }  // namespace
 
 rules::GameState loadGameState(const std::string& text_or_path) {
@@ -88,8 +161,20 @@ std::uint32_t playerMask(const rules::GameState& state) {
   return mask;
 }
 
+std::uint32_t shotBalls(const agent::shots::ShotGenerator& gen, const agent::shots::Shot& shot) {
+  std::uint32_t mask = 0;
+  for (std::int32_t i = shot.root; i >= 0;) {
+    const Step& st = gen.step(i);
+    for (const physics::BallId b : {st.ball, st.other}) {
+      if (b != physics::kCueBall && b < 16) mask |= agent::shots::ballBit(b);
+    }
+    i = st.next;
+  }
+  return mask;
+}
+
 std::string analyzeSvg(const rules::GameState& state, const agent::shots::ShotGenerator& gen,
-                       int paths, const agent::position::PixelGrid& grid) {
+                       int paths, const agent::position::PixelGrid& grid, const SvgLayers& layers) {
   std::ostringstream os;
   const double width = 2.0 * kBorder + W * kScale;
   const double height = 2.0 * kBorder + L * kScale;
@@ -139,6 +224,7 @@ std::string analyzeSvg(const rules::GameState& state, const agent::shots::ShotGe
     }
   }
   os << "</g>\n";
+  if (layers.zones != nullptr) drawShapeZones(os, *layers.zones);
 
   // Pockets (ellipses, so that every circle is a ball) and the cushion lines.
   for (const agent::shots::PocketMouth& m : agent::shots::pocketMouths()) {
@@ -172,6 +258,7 @@ std::string analyzeSvg(const rules::GameState& state, const agent::shots::ShotGe
     os << "</g>\n";
   }
   os << "</g>\n";
+  if (layers.cue_path != nullptr) drawCrossings(os, *layers.cue_path, layers.crossings);
 
   // The balls.
   os << "<g id=\"balls\">\n";
@@ -217,6 +304,68 @@ int runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
         << std::setprecision(2) << std::setw(11) << s.phi_deg << "\n";
   }
   if (n < shots.size()) out << "   ... " << shots.size() - n << " more\n";
+
+  agent::position::ShapeZones zones;
+  if (options.zones || options.shot > 0) {
+    agent::position::ShapeZoneOptions zo;
+    zo.pocketable = mask;
+    zones.compute(state.table, zo);
+    out << zones.zones().size() << " shape zones";
+    if (const auto p = zones.placement()) {
+      out << "; ball in hand: (" << std::setprecision(3) << p->point.x << ", " << p->point.y
+          << ") for ball " << int{zones.zones()[static_cast<std::size_t>(p->zone)].ball}
+          << ", rating " << p->rating;
+    }
+    out << "\n";
+  }
+  agent::position::CuePath path;
+  agent::position::CrossingZones crossings;
+  if (options.shot > 0) {
+    if (static_cast<std::size_t>(options.shot) > shots.size()) {
+      throw std::runtime_error("--shot " + std::to_string(options.shot) + ": there are only " +
+                               std::to_string(shots.size()) + " candidates");
+    }
+    const agent::shots::Shot& shot = shots[static_cast<std::size_t>(options.shot - 1)];
+    physics::TableState post = state.table;
+    physics::Simulator sim;
+    physics::EventLog log;
+    const physics::ShotParams params{0.0, 0.0, 25.0, shot.phi_deg, options.speed};
+    const physics::ShotOutcome result = sim.simulate(post, params, &log);
+    out << "shot " << options.shot << " (" << agent::shots::shotTypeName(shot.type) << " "
+        << int{shot.ball} << " " << physics::pocketName(shot.pocket) << ") simulated at "
+        << std::setprecision(2) << options.speed << " m/s: ";
+    if (!result.ok()) {
+      out << physics::shotErrorName(result.error) << "\n";
+    } else {
+      out << (result.summary.wasPocketed(shot.ball) ? "pocketed" : "missed") << " ball "
+          << int{shot.ball};
+      agent::position::cuePathFromLog(log, path);
+      if (path.pocketed) {
+        out << ", cue ball pocketed";
+      } else if (!path.points.empty()) {
+        out << ", cue ball stops at (" << std::setprecision(3) << path.points.back().x << ", "
+            << path.points.back().y << ")";
+      }
+      out << "\n";
+      agent::position::CrossingOptions co;
+      co.exclude = shotBalls(gen, shot);
+      const std::vector<Vec2> tail = agent::position::afterFirstContact(path);
+      crossings.compute(tail, zones.zones(), co);
+      out << crossings.zones().size() << " crossing zones rated above " << co.min_rating << " (of "
+          << crossings.allRhombi().size() << " crossings) on the cue path after its "
+          << "first contact:\n";
+      for (const agent::position::CrossingZone& z : crossings.zones()) {
+        out << "  at " << std::setprecision(3) << z.s_centre << " m  (" << z.centre.x << ", "
+            << z.centre.y << ")  rating " << z.rating << "  area " << std::setprecision(1)
+            << z.area * 1e4 << " cm2  balls";
+        for (physics::BallId id = 1; id < 16; ++id) {
+          if ((z.balls & agent::shots::ballBit(id)) != 0) out << " " << int{id};
+        }
+        out << "  (" << z.count << " rhombi)\n";
+      }
+    }
+  }
+
   if (!options.svg.empty()) {
     agent::position::PixelOptions po;
     po.cell = options.cell;
@@ -224,7 +373,13 @@ int runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
     const agent::position::PixelGrid grid = agent::position::pixelRating(state.table, po);
     std::ofstream svg(options.svg);
     if (!svg) throw std::runtime_error("cannot write " + options.svg);
-    svg << analyzeSvg(state, gen, options.paths, grid);
+    SvgLayers layers;
+    if (options.zones) layers.zones = &zones;
+    if (!path.points.empty()) {
+      layers.cue_path = &path;
+      layers.crossings = &crossings;
+    }
+    svg << analyzeSvg(state, gen, options.paths, grid, layers);
     if (!svg) throw std::runtime_error("cannot write " + options.svg);
     out << "wrote " << options.svg << " (heat map " << grid.nx << "x" << grid.ny
         << ", best cell margin " << std::setprecision(3) << grid.maxMargin() << " deg)\n";

@@ -199,6 +199,14 @@ int main(int argc, char** argv) {
   analyze->add_option("--cell", analyze_o.cell, "Heat map grid (m)")
       ->check(CLI::Range(0.002, 0.1))
       ->capture_default_str();
+  analyze->add_flag("!--no-zones", analyze_o.zones, "Do not draw the shape zones");
+  analyze
+      ->add_option("--shot", analyze_o.shot,
+                   "Simulate candidate K (as listed) and draw its cue path and crossing zones")
+      ->check(CLI::PositiveNumber);
+  analyze->add_option("--speed", analyze_o.speed, "Cue speed (m/s) of the --shot simulation")
+      ->check(CLI::Range(0.1, 10.0))
+      ->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
 
