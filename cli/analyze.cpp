@@ -78,8 +78,12 @@ std::string points(const agent::position::ConvexPolygon& p) {
 
 // Shape zones (figure 2.7): tinted in their ball's colour, more opaque the better rated, with
 // one "ball→pocket" tag at the best zone of each pair.
-void drawShapeZones(std::ostream& os, const agent::position::ShapeZones& zones) {
-  const auto& list = zones.zones();
+void drawShapeZones(std::ostream& os, const agent::position::ShapeZones& zones,
+                    std::uint32_t exclude) {
+  std::vector<agent::position::ShapeZone> list;
+  for (const agent::position::ShapeZone& z : zones.zones()) {
+    if ((exclude & agent::shots::ballBit(z.ball)) == 0) list.push_back(z);
+  }
   os << "<g id=\"shape-zones\" stroke=\"#000000\" stroke-opacity=\"0.25\" "
         "stroke-width=\"0.5\">\n";
   for (const agent::position::ShapeZone& z : list) {
@@ -224,7 +228,7 @@ std::string analyzeSvg(const rules::GameState& state, const agent::shots::ShotGe
     }
   }
   os << "</g>\n";
-  if (layers.zones != nullptr) drawShapeZones(os, *layers.zones);
+  if (layers.zones != nullptr) drawShapeZones(os, *layers.zones, layers.exclude);
 
   // Pockets (ellipses, so that every circle is a ball) and the cushion lines.
   for (const agent::shots::PocketMouth& m : agent::shots::pocketMouths()) {
@@ -378,6 +382,7 @@ int runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
     if (!path.points.empty()) {
       layers.cue_path = &path;
       layers.crossings = &crossings;
+      layers.exclude = shotBalls(gen, shots[static_cast<std::size_t>(options.shot - 1)]);
     }
     svg << analyzeSvg(state, gen, options.paths, grid, layers);
     if (!svg) throw std::runtime_error("cannot write " + options.svg);

@@ -35,6 +35,7 @@ struct SvgLayers {
   const agent::position::ShapeZones* zones = nullptr;
   const agent::position::CuePath* cue_path = nullptr;
   const agent::position::CrossingZones* crossings = nullptr;
+  std::uint32_t exclude = 0;  // zones of these balls are not drawn (the shot moves them)
 };
 
 // The GameState of `text_or_path`: the file's contents when it names a readable file, otherwise

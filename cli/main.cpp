@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
   analyze
       ->add_option("--shot", analyze_o.shot,
                    "Simulate candidate K (as listed) and draw its cue path and crossing zones")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   analyze->add_option("--speed", analyze_o.speed, "Cue speed (m/s) of the --shot simulation")
       ->check(CLI::Range(0.1, 10.0))
       ->capture_default_str();
