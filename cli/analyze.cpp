@@ -67,6 +67,22 @@ Vec2 mid(Vec2 a, Vec2 b) {
   return (a + b) * 0.5;
 }
 
+const char* cushionName(agent::shots::Cushion c) {
+  switch (c) {
+    case agent::shots::Cushion::kSouth:
+      return "S";
+    case agent::shots::Cushion::kNorth:
+      return "N";
+    case agent::shots::Cushion::kWest:
+      return "W";
+    case agent::shots::Cushion::kEast:
+      return "E";
+    case agent::shots::Cushion::kNone:
+      break;
+  }
+  return "?";
+}
+
 std::string points(const agent::position::ConvexPolygon& p) {
   std::string s;
   for (int i = 0; i < p.count; ++i) {
@@ -349,6 +365,18 @@ int runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
       } else if (!path.points.empty()) {
         out << ", cue ball stops at (" << std::setprecision(3) << path.points.back().x << ", "
             << path.points.back().y << ")";
+      }
+      out << "\n";
+      // The "both" step: the cue ball's own events after its strike, as the shot's branch.
+      const std::int32_t branch = gen.addBranch(static_cast<std::size_t>(options.shot - 1), log);
+      out << "cue ball after the strike:";
+      if (branch < 0) out << " no further contact";
+      for (std::int32_t i = branch; i >= 0; i = gen.step(i).next) {
+        const Step& st = gen.step(i);
+        if (st.type == StepType::kRail) out << " rail " << cushionName(st.cushion) << ",";
+        if (st.type == StepType::kKiss) out << " kiss " << int{st.other} << ",";
+        if (st.type == StepType::kPocket)
+          out << " pocket " << physics::pocketName(st.pocket) << ",";
       }
       out << "\n";
       agent::position::CrossingOptions co;

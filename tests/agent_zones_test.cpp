@@ -400,3 +400,94 @@ TEST_CASE("cue path: a simulated shot's polyline follows the cue ball", "[agent]
   CHECK(tail.size() == path.points.size() - contact_index);
   CHECK(tail.front() == contact);
 }
+
+TEST_CASE("shots: the both step's branch follows the simulated cue ball after its strike",
+          "[agent][zones][shots]") {
+  physics::TableState t;
+  t.setBall(0, BallState::kStationary, {0.3, 0.6});
+  t.setBall(1, BallState::kStationary, {0.55, 1.2});
+  shots::ShotGenerator gen;
+  shots::ShotOptions so;
+  so.direct = true;
+  so.depth = 1;
+  so.pocketable = so.first_hit = shots::ballBit(1);
+  const auto& list = gen.generate(t, so);
+  REQUIRE(list.size() >= 2);
+  physics::TableState post = t;
+  physics::Simulator sim;
+  physics::EventLog log;
+  // A strong naive shot (thesis eq. 3.61) so that the cue ball meets cushions afterwards.
+  REQUIRE(sim.simulate(post, {0.0, 0.0, 25.0, list[0].phi_deg, 4.5}, &log).ok());
+  const std::int32_t branch = gen.addBranch(0, log);
+  REQUIRE(branch >= 0);
+
+  const shots::Step& root = gen.step(list[0].root);
+  const shots::Step& strike = gen.step(root.next);
+  CHECK(strike.type == shots::StepType::kBoth);
+  CHECK(strike.branch == branch);
+  CHECK(strike.other == 1);
+  CHECK(gen.step(strike.next).type == shots::StepType::kPocket);  // the main line goes on
+  // Another shot keeps its plain strike.
+  CHECK(gen.step(gen.step(list[1].root).next).type == shots::StepType::kStrike);
+
+  // The cue ball's contacts after its first ball collision, read from the log here.
+  std::vector<Vec2> expected;
+  bool struck = false;
+  Vec2 contact;
+  for (const physics::Event& e : log) {
+    const bool mine = e.ball1 == physics::kCueBall ||
+                      (e.type == physics::EventType::kBallCollision && e.ball2 == 0);
+    if (!mine) continue;
+    const Vec2 at = (e.ball1 == physics::kCueBall ? e.ball1_after : e.ball2_after).pos;
+    if (!struck) {
+      if (e.type == physics::EventType::kBallCollision) contact = at;
+      struck = e.type == physics::EventType::kBallCollision;
+      continue;
+    }
+    if (e.type == physics::EventType::kRailCollision ||
+        e.type == physics::EventType::kBallCollision || e.type == physics::EventType::kPocketed) {
+      expected.push_back(at);
+    }
+  }
+  REQUIRE(expected.size() >= 1);
+  CHECK(norm(contact - Vec2{0.55, 1.2}) == Approx(2.0 * R).margin(1e-6));
+  std::size_t n = 0;
+  Vec2 from = contact;
+  for (std::int32_t i = branch; i >= 0; i = gen.step(i).next, ++n) {
+    const shots::Step& s = gen.step(i);
+    REQUIRE(n < expected.size());
+    CHECK(s.ball == physics::kCueBall);
+    CHECK(s.start == from);
+    CHECK(norm(s.target_first - expected[n]) < 1e-12);
+    if (s.type == shots::StepType::kRail) {
+      // On the cushion line it names (spec §1: the ball-centre lines R inside the table).
+      const Vec2 p = s.target_first;
+      switch (s.cushion) {
+        case shots::Cushion::kWest:
+          CHECK(p.x == Approx(R).margin(1e-6));
+          break;
+        case shots::Cushion::kEast:
+          CHECK(p.x == Approx(W - R).margin(1e-6));
+          break;
+        case shots::Cushion::kSouth:
+          CHECK(p.y == Approx(R).margin(1e-6));
+          break;
+        case shots::Cushion::kNorth:
+          CHECK(p.y == Approx(L - R).margin(1e-6));
+          break;
+        case shots::Cushion::kNone:
+          FAIL("a rail step without its cushion");
+          break;
+      }
+    }
+    from = s.target_first;
+  }
+  CHECK(n == expected.size());
+  // A log in which the cue ball strikes nothing adds no branch.
+  physics::TableState lone;
+  lone.setBall(0, BallState::kStationary, {0.3, 0.6});
+  physics::EventLog miss;
+  REQUIRE(sim.simulate(lone, {0.0, 0.0, 5.0, 0.0, 1.0}, &miss).ok());
+  CHECK(gen.addBranch(1, miss) == -1);
+  CHECK(gen.step(gen.step(list[1].root).next).type == shots::StepType::kStrike);
+}

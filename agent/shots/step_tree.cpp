@@ -30,6 +30,24 @@ void startAfterContact(Step& step, const Leg& leg) {
   step.window = between(leg.via_first, leg.target_first, leg.via_second, leg.target_second);
 }
 
+Cushion cushionOf(physics::Rail r) {
+  switch (r) {
+    case physics::Rail::kSW:
+    case physics::Rail::kNW:
+      return Cushion::kWest;
+    case physics::Rail::kNE:
+    case physics::Rail::kSE:
+      return Cushion::kEast;
+    case physics::Rail::kN:
+      return Cushion::kNorth;
+    case physics::Rail::kS:
+      return Cushion::kSouth;
+    case physics::Rail::kUnknown:
+      break;
+  }
+  return Cushion::kNone;
+}
+
 }  // namespace
 
 const char* shotTypeName(ShotType t) {
@@ -92,6 +110,68 @@ void ShotGenerator::finish(const Pending& p, std::int32_t first_cue_step,
     shot.type = ShotType::kDirect;
   }
   shots_.push_back(shot);
+}
+
+std::int32_t ShotGenerator::addBranch(std::size_t shot, const physics::EventLog& log) {
+  if (shot >= shots_.size()) return -1;
+  // The shot's strike by the cue ball: the last cue-ball step of its chain.
+  std::int32_t strike = -1;
+  for (std::int32_t i = shots_[shot].root; i >= 0; i = step(i).next) {
+    const Step& st = step(i);
+    if (st.ball != kCueBall) break;
+    if (st.type == StepType::kStrike || st.type == StepType::kBoth) strike = i;
+  }
+  if (strike < 0) return -1;
+  std::int32_t first = -1;
+  std::int32_t last = -1;
+  // A kiss shot's cue ball touches the kissed ball before it strikes.
+  int contacts_to_strike = 1 + shots_[shot].kisses;
+  bool struck = false;
+  Vec2 from;
+  for (const physics::Event& e : log) {
+    const bool is_first = e.ball1 == kCueBall;
+    const bool is_second = e.type == physics::EventType::kBallCollision && e.ball2 == kCueBall;
+    if (!is_first && !is_second) continue;
+    const Vec2 at = (is_first ? e.ball1_after : e.ball2_after).pos;
+    if (!struck) {
+      // The branch starts at the cue ball's planned strike.
+      if (e.type == physics::EventType::kBallCollision && --contacts_to_strike == 0) {
+        struck = true;
+        from = at;
+      }
+      continue;
+    }
+    Step b;
+    b.ball = kCueBall;
+    b.start = from;
+    b.target_first = b.target_second = at;
+    if (e.type == physics::EventType::kRailCollision) {
+      b.type = StepType::kRail;
+      b.cushion = cushionOf(e.rail);
+    } else if (e.type == physics::EventType::kBallCollision) {
+      b.type = StepType::kKiss;
+      b.other = is_first ? e.ball2 : e.ball1;
+    } else if (e.type == physics::EventType::kPocketed) {
+      b.type = StepType::kPocket;
+      b.pocket = e.pocket;
+    } else {
+      continue;  // motion changes and the stop: the path goes on from the last contact
+    }
+    const std::int32_t k = add(b);
+    if (last >= 0) {
+      steps_[static_cast<std::size_t>(last)].next = k;
+    } else {
+      first = k;
+    }
+    last = k;
+    from = at;
+    if (b.type == StepType::kPocket) break;
+  }
+  if (!struck) return -1;
+  Step& s = steps_[static_cast<std::size_t>(strike)];
+  s.type = StepType::kBoth;
+  s.branch = first;
+  return first;
 }
 
 const std::vector<Shot>& ShotGenerator::generate(const physics::TableState& table,

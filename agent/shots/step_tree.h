@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/shots/geometry.h"
+#include "physics/events.h"
 #include "physics/table_state.h"
 
 namespace ghostball::agent::shots {
@@ -19,8 +20,9 @@ enum class StepType : std::uint8_t { kCueStrike, kPocket, kRail, kStrike, kKiss,
 // event: into `pocket` (kPocket), onto `cushion` (kRail), or into `other` at its ghost ball
 // (kStrike), or onto `other` to be deflected along the stop-ball line (kKiss). `targets` are the
 // event points at the window's two edges. `next` is the step that follows (the same ball after a
-// rail, `other` after a strike), −1 after a pocket; `branch` is reserved for kBoth (not generated
-// yet).
+// rail, `other` after a strike), −1 after a pocket. A kBoth step is a strike whose striker's own
+// path after the collision is followed too (§2.2.1, "ball both"): `next` continues with the
+// struck ball, `branch` with the striker (kRail, kKiss and kPocket steps, −1 when it stopped).
 struct Step {
   StepType type = StepType::kCueStrike;
   BallId ball = physics::kUnknownBall;
@@ -77,6 +79,15 @@ class ShotGenerator {
  public:
   // The candidate shots on `table` for its cue ball, easiest first. Valid until the next call.
   const std::vector<Shot>& generate(const physics::TableState& table, const ShotOptions& options);
+
+  // The "both" step (§2.2.1–2.2.2): turns the cue ball's strike of shot `shot` into a kBoth step
+  // whose branch follows the cue ball from that contact, one step per cue-ball event of `log`
+  // after it (the shot simulated, as JPool does "only if the shot is chosen for further
+  // investigation"; a kiss shot's strike is the cue ball's second ball contact).
+  // The branch's steps run between the event positions (target_first = target_second) and have
+  // no window. Returns the branch's first step, or −1 when the cue ball strikes no ball in the
+  // log or had no event after it. Valid until the next generate().
+  std::int32_t addBranch(std::size_t shot, const physics::EventLog& log);
 
   const std::vector<Shot>& shots() const { return shots_; }
   const std::vector<Step>& steps() const { return steps_; }
