@@ -4,6 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "agent/position/crossing_zones.h"
@@ -11,9 +17,11 @@
 #include "agent/position/pixel_rating.h"
 #include "agent/position/shape_zones.h"
 #include "agent/shots/step_tree.h"
+#include "cli/analyze.h"
 #include "physics/constants.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
+#include "rules/game_codec.h"
 
 using namespace ghostball;
 using namespace ghostball::agent;
@@ -490,4 +498,67 @@ TEST_CASE("shots: the both step's branch follows the simulated cue ball after it
   REQUIRE(sim.simulate(lone, {0.0, 0.0, 5.0, 0.0, 1.0}, &miss).ok());
   CHECK(gen.addBranch(1, miss) == -1);
   CHECK(gen.step(gen.step(list[1].root).next).type == shots::StepType::kStrike);
+}
+
+TEST_CASE("analyze: the SVG shows the shape zones, the cue path and its crossing zones",
+          "[agent][zones]") {
+  rules::GameState state;
+  state.turn_type = rules::TurnType::kNormal;
+  state.open_table = false;
+  state.solids = true;
+  state.table = shots::randomTable(13, 9);
+  const std::string text = rules::formatGameState(state);
+  const std::string svg_path =
+      (std::filesystem::temp_directory_path() / "ghostball_agent_zones_test.svg").string();
+  cli::AnalyzeOptions options;
+  options.state = text;
+  options.svg = svg_path;
+  options.cell = 0.02;
+  options.shot = 1;
+  options.speed = 2.5;
+  std::ostringstream out;
+  REQUIRE(cli::runAnalyze(options, out) == 0);
+  const std::string report = out.str();
+  CHECK(report.find("shape zones; ball in hand: (") != std::string::npos);
+  CHECK(report.find("crossing zones rated above 0.4") != std::string::npos);
+  CHECK(report.find("cue ball after the strike:") != std::string::npos);
+  std::ifstream in(svg_path);
+  REQUIRE(in);
+  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  in.close();
+  std::remove(svg_path.c_str());
+  const auto count = [&svg](const std::string& s, std::size_t from = 0,
+                            std::size_t to = std::string::npos) {
+    int n = 0;
+    for (auto p = svg.find(s, from); p != std::string::npos && p < to; p = svg.find(s, p + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  CHECK(count("<circle") == 10);  // still one circle per ball: zones and marks are not circles
+  CHECK(count("<g") == count("</g>"));
+  CHECK(count("<polyline") == 1);  // the cue path
+
+  // One polygon per shape zone of the balls the shot leaves alone, tagged.
+  shots::ShotGenerator gen;
+  shots::ShotOptions so;
+  so.pocketable = so.first_hit = cli::playerMask(state);
+  const auto& list = gen.generate(state.table, so);
+  REQUIRE_FALSE(list.empty());
+  const std::uint32_t moved = cli::shotBalls(gen, list[0]);
+  CHECK((moved & shots::ballBit(list[0].ball)) != 0);
+  position::ShapeZones zones;
+  position::ShapeZoneOptions zo;
+  zo.pocketable = so.pocketable;
+  zones.compute(state.table, zo);
+  int drawn = 0;
+  for (const ShapeZone& z : zones.zones()) drawn += (moved & shots::ballBit(z.ball)) == 0 ? 1 : 0;
+  REQUIRE(drawn > 0);
+  const auto begin = svg.find("<g id=\"shape-zones\"");
+  const auto end = svg.find("<g id=\"zone-tags\"");
+  REQUIRE(begin != std::string::npos);
+  REQUIRE(end != std::string::npos);
+  CHECK(count("<polygon", begin, end) == drawn);
+  CHECK(count("&#8594;", end) > 0);
+  CHECK(svg.find("<g id=\"crossings\"") != std::string::npos);
 }

@@ -200,6 +200,9 @@ void CrossingZones::compute(std::span<const Vec2> path, std::span<const ShapeZon
       kept_.resize(static_cast<std::size_t>(cz.first));
     }
   }
+  std::stable_sort(zones_.begin(), zones_.end(), [](const CrossingZone& a, const CrossingZone& b) {
+    return a.s_centre < b.s_centre;
+  });
 }
 
 bool CrossingZones::contains(const CrossingZone& z, Vec2 p) const {

@@ -65,7 +65,7 @@ class CrossingZones {
   void compute(std::span<const Vec2> path, std::span<const ShapeZone> zones,
                const CrossingOptions& options);
 
-  const std::vector<CrossingZone>& zones() const { return zones_; }
+  const std::vector<CrossingZone>& zones() const { return zones_; }  // by s_centre
   const std::vector<Rhombus>& rhombi() const { return kept_; }
   // Every crossing before merging and filtering (for drawing and tests).
   const std::vector<Rhombus>& allRhombi() const { return rhombi_; }
