@@ -24,7 +24,8 @@ struct CuePath {
 void cuePathFromLog(const physics::EventLog& log, CuePath& out, double max_step = 0.01);
 
 // The points of `path` from its first ball contact on: where the cue ball can come to rest
-// after the strike. Empty when it never struck a ball.
+// after the strike. Empty when it never struck a ball. (A copy, for tools; a hot loop passes
+// std::span(path.points).subspan(first_contact) to CrossingZones::compute instead.)
 std::vector<Vec2> afterFirstContact(const CuePath& path);
 
 }  // namespace ghostball::agent::position
