@@ -34,4 +34,8 @@ target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
 add_executable(rating_calibration position/rating_calibration.cpp)
 target_link_libraries(rating_calibration PRIVATE ghostball_agent ghostball_warnings)
 
+# Measures the noisy halting points' sideways spread along the cue path (crossing rhombi).
+add_executable(crossing_calibration position/crossing_calibration.cpp)
+target_link_libraries(crossing_calibration PRIVATE ghostball_agent ghostball_warnings)
+
 add_subdirectory(client)

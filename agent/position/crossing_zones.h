@@ -21,10 +21,13 @@ struct CrossingOptions {
   // zones for ball 3 are ignored since they will no longer be present").
   std::uint32_t exclude = 0;
   // The sideways half-width of a rhombus at distance s along the path: min_half_width +
-  // s·tan(spread_deg). The thesis gives no figure; 2° is several times the cue ball's own
-  // direction noise (σ_φ = 0.125°, eq. 4.1), which the object-ball contact amplifies.
+  // s·tan(spread_deg). The thesis gives no figure. Measured (crossing_calibration, naive shots
+  // under FastFiz noise): the median sideways offset of the noisy halting points from the path
+  // grows from 3.0 cm near the contact to 5.0 cm at s = 1.3 m at 2.5 m/s (1.4 → 2.4 cm at
+  // 1.5 m/s; 7–9 cm at 4.5 m/s), i.e. about R + s·tan 1°: the rhombus's width holds half the
+  // halting points at position-play speeds. Pass wider values for strong shots.
   double min_half_width = physics::kBallRadius;  // m
-  double spread_deg = 2.0;
+  double spread_deg = 1.0;
   double merge_ratio = 0.30;  // merged when |a − b| ≤ ratio·max(a, b) (§2.3.3)
   double min_rating = 0.40;   // kept when rated above this (§2.3.3)
   double min_area = 0.0;      // m², kept when at least this large
