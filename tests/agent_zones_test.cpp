@@ -76,6 +76,8 @@ ConvexPolygon square(Vec2 lo, Vec2 hi) {
 ShapeZone handZone(Vec2 lo, Vec2 hi, float rating, physics::BallId ball) {
   ShapeZone z;
   z.polygon = square(lo, hi);
+  z.lo = lo;
+  z.hi = hi;
   z.centre = z.polygon.centroid();
   z.area = z.polygon.area();
   z.rating = rating;

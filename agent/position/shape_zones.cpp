@@ -221,6 +221,11 @@ void ShapeZones::addZones(const Way& way) {
         if (rating < options_.min_rating) continue;
         ShapeZone z;
         z.polygon = p;
+        z.lo = z.hi = p[0];
+        for (int v = 1; v < p.count; ++v) {
+          z.lo = {std::min(z.lo.x, p[v].x), std::min(z.lo.y, p[v].y)};
+          z.hi = {std::max(z.hi.x, p[v].x), std::max(z.hi.y, p[v].y)};
+        }
         z.centre = centre;
         z.area = a;
         z.rating = static_cast<float>(rating);
@@ -261,14 +266,14 @@ double ShapeZones::ratingAt(Vec2 p, std::uint32_t exclude) const {
   double best = 0.0;
   for (const ShapeZone& z : zones_) {
     if ((exclude & ballBit(z.ball)) != 0 || z.rating <= best) continue;
-    if (z.polygon.contains(p)) best = z.rating;
+    if (z.contains(p)) best = z.rating;
   }
   return best;
 }
 
 bool ShapeZones::contains(Vec2 p, std::uint32_t exclude) const {
   for (const ShapeZone& z : zones_) {
-    if ((exclude & ballBit(z.ball)) == 0 && z.polygon.contains(p)) return true;
+    if ((exclude & ballBit(z.ball)) == 0 && z.contains(p)) return true;
   }
   return false;
 }

@@ -53,6 +53,7 @@ struct ShapeZoneOptions {
 
 struct ShapeZone {
   ConvexPolygon polygon;
+  Vec2 lo, hi;          // its bounding box (quick rejection in contains)
   Vec2 centre;          // the polygon's centroid
   double area = 0.0;    // m²
   float rating = 0.0f;  // [0, 1], the mean of the corner and centre ratings
@@ -63,6 +64,10 @@ struct ShapeZone {
   Pocket pocket = Pocket::kUnknown;
   int ring = 0;  // the grid cell it was cut from (ring 0 nearest the ghost ball)
   int sector = 0;
+
+  bool contains(Vec2 p) const {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && polygon.contains(p);
+  }
 };
 
 // Where to put the cue ball with ball in hand (thesis §4.4.2 builds on the zones).
