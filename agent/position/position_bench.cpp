@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <span>
 #include <vector>
 
@@ -21,15 +22,37 @@
 
 namespace {
 
-void printTimes(const char* what, std::vector<double>& millis) {
-  std::sort(millis.begin(), millis.end());
-  const std::size_t n = millis.size();
-  std::printf("%-12s median %.2f ms  p90 %.2f ms  max %.2f ms\n", what, millis[n / 2],
-              millis[n * 9 / 10], millis[n - 1]);
+// Wall-clock and this thread's CPU time: on a machine shared with other jobs the CPU time is the
+// figure that does not grow with the load average.
+struct Stamp {
+  std::chrono::steady_clock::time_point wall;
+  double cpu_ms;
+};
+Stamp now() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return {std::chrono::steady_clock::now(),
+          static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6};
 }
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+struct Times {
+  std::vector<double> wall_ms, cpu_ms;
+  void add(const Stamp& t0) {
+    const Stamp t1 = now();
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(t1.wall - t0.wall).count());
+    cpu_ms.push_back(t1.cpu_ms - t0.cpu_ms);
+  }
+  std::size_t size() const { return wall_ms.size(); }
+};
+
+void printTimes(const char* what, Times& t) {
+  for (auto* v : {&t.wall_ms, &t.cpu_ms}) std::sort(v->begin(), v->end());
+  const std::size_t n = t.size();
+  std::printf(
+      "%-12s wall median %.2f ms  p90 %.2f ms  max %.2f ms | cpu median %.2f ms  p90 %.2f "
+      "ms  max %.2f ms\n",
+      what, t.wall_ms[n / 2], t.wall_ms[n * 9 / 10], t.wall_ms[n - 1], t.cpu_ms[n / 2],
+      t.cpu_ms[n * 9 / 10], t.cpu_ms[n - 1]);
 }
 
 }  // namespace
@@ -53,19 +76,19 @@ int main(int argc, char** argv) {
   position::CuePath path;
   position::CrossingZones crossings;
   std::size_t crossing_count = 0;
-  std::vector<double> grid_ms, zone_ms, crossing_ms;
+  Times grid_ms, zone_ms, crossing_ms;
   double rated = 0.0;
   std::size_t zone_count = 0;
   double zone_area = 0.0;  // m²
   for (int i = 0; i < positions; ++i) {
     const auto table = shots::randomTable(static_cast<std::uint64_t>(1000 + i), 15);
-    auto t0 = std::chrono::steady_clock::now();
+    Stamp t0 = now();
     rater.reset(table, options);
     rater.rateGrid(grid);
-    grid_ms.push_back(since(t0));
-    t0 = std::chrono::steady_clock::now();
+    grid_ms.add(t0);
+    t0 = now();
     zones.compute(table, zone_options);
-    zone_ms.push_back(since(t0));
+    zone_ms.add(t0);
     int with_shot = 0;
     for (const auto& c : grid.cells) with_shot += c.margin_deg > 0.0f ? 1 : 0;
     rated += static_cast<double>(with_shot) / static_cast<double>(grid.cells.size());
@@ -75,7 +98,7 @@ int main(int argc, char** argv) {
       log.clear();
       const ghostball::physics::ShotParams naive{0.0, 0.0, 25.0, candidates[0].phi_deg, 2.5};
       if (sim.simulate(post, naive, &log).ok()) {
-        t0 = std::chrono::steady_clock::now();
+        t0 = now();
         position::cuePathFromLog(log, path);
         position::CrossingOptions co;
         co.exclude = shots::ballBit(candidates[0].ball) | shots::ballBit(candidates[0].first);
@@ -84,7 +107,7 @@ int main(int argc, char** argv) {
                                    : std::span<const position::Vec2>(path.points)
                                          .subspan(static_cast<std::size_t>(path.first_contact));
         crossings.compute(tail, zones.zones(), co);
-        crossing_ms.push_back(since(t0));
+        crossing_ms.add(t0);
         crossing_count += crossings.zones().size();
       }
     }
@@ -101,6 +124,6 @@ int main(int argc, char** argv) {
               static_cast<double>(crossing_count) /
                   static_cast<double>(std::max<std::size_t>(1, crossing_ms.size())),
               crossing_ms.size());
-  if (!crossing_ms.empty()) printTimes("crossings", crossing_ms);
+  if (crossing_ms.size() > 0) printTimes("crossings", crossing_ms);
   return 0;
 }
