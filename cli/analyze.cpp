@@ -332,9 +332,9 @@ int runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
     zones.compute(state.table, zo);
     out << zones.zones().size() << " shape zones";
     if (const auto p = zones.placement()) {
-      out << "; ball in hand: (" << std::setprecision(3) << p->point.x << ", " << p->point.y
-          << ") for ball " << int{zones.zones()[static_cast<std::size_t>(p->zone)].ball}
-          << ", rating " << p->rating;
+      out << "; ball in hand: (" << std::fixed << std::setprecision(3) << p->point.x << ", "
+          << p->point.y << ") for ball "
+          << int{zones.zones()[static_cast<std::size_t>(p->zone)].ball} << ", rating " << p->rating;
     }
     out << "\n";
   }
