@@ -12,6 +12,10 @@ add_library(ghostball_agent
   shots/geometry.cpp
   shots/step_tree.cpp
   position/pixel_rating.cpp
+  position/convex_polygon.cpp
+  position/shape_zones.cpp
+  position/cue_path.cpp
+  position/crossing_zones.cpp
   break/stored_break.cpp
   break/break_search.cpp
   inverse/motion_inverse.cpp
@@ -28,7 +32,7 @@ target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
 add_executable(shots_bench shots/shots_bench.cpp)
 target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
 
-# Pixelwise position rating benchmark (issue 5): median time of a 1 cm grid.
+# Position benchmark (issue 5): the pixelwise rating of a 1 cm grid and the shape zones.
 add_executable(position_bench position/position_bench.cpp)
 target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
 
@@ -36,5 +40,13 @@ target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
 # 1 mm of the target and the median time per call.
 add_executable(inverse_bench inverse/inverse_bench.cpp)
 target_link_libraries(inverse_bench PRIVATE ghostball_agent ghostball_warnings)
+
+# Fits the shape zones' rating scale (aim_sigma_deg) to simulated direct shots under noise.
+add_executable(rating_calibration position/rating_calibration.cpp)
+target_link_libraries(rating_calibration PRIVATE ghostball_agent ghostball_warnings)
+
+# Measures the noisy halting points' sideways spread along the cue path (crossing rhombi).
+add_executable(crossing_calibration position/crossing_calibration.cpp)
+target_link_libraries(crossing_calibration PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)

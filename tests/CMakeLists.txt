@@ -28,6 +28,7 @@ add_executable(ghostball_tests
   agent_position_test.cpp
   eval_test.cpp
   agent_inverse_test.cpp
+  agent_zones_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
