@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
 
@@ -52,6 +53,20 @@ json matchJson(const MatchArgs& m) {
   return j;
 }
 
+// Atomically (write, then rename), so a reader never sees a partial number.
+void writePortFile(const std::string& path, unsigned port) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << port << "\n";
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+// The HTTP routes of `serve`.
+void mountRoutes(http::HttpServer& web, const std::string& /*db_path*/) {
+  web.route("/api/health",
+            [](const http::Request&) { return http::Response::json(R"({"ok":true})"); });
+}
+
 std::atomic<int> g_signal{0};
 void onSignal(int s) {
   g_signal.store(s);
@@ -71,12 +86,22 @@ int main(int argc, char** argv) {
   int workers = 2;
   std::string port_file;
   bool fast_kdf = false;
+  // HTTP (the viewer, the XML-RPC API): off unless --http-port is given; 0 picks a free port.
+  int http_port = -1;
+  std::string http_address = "127.0.0.1";
+  std::string http_port_file;
   serve->add_option("--db", db, "SQLite database file (created if missing)");
   serve->add_option("--host", host, "address to listen on");
   serve->add_option("--port", port, "port (0: any free port)")->check(CLI::Range(0, 65535));
   serve->add_option("--workers", workers, "simulation and database threads")
       ->check(CLI::Range(1, 256));
   serve->add_option("--port-file", port_file, "write the bound port to this file");
+  serve
+      ->add_option("--http-port", http_port,
+                   "HTTP port for the viewer and APIs (0: any free port; default: no HTTP)")
+      ->check(CLI::Range(0, 65535));
+  serve->add_option("--http-address", http_address, "address the HTTP port listens on");
+  serve->add_option("--http-port-file", http_port_file, "write the bound HTTP port to this file");
   serve->add_option("--log-level", log_level, "trace|debug|info|warn|error|off");
   serve->add_flag("--fast-kdf", fast_kdf,
                   "hash passwords at libsodium's minimal cost (tests and benchmarks only)");
@@ -132,16 +157,30 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());
         return 1;
       }
-      if (!port_file.empty()) {
-        const std::string tmp = port_file + ".tmp";
-        std::ofstream(tmp) << server.port() << "\n";
-        std::rename(tmp.c_str(), port_file.c_str());
+      std::optional<http::HttpServer> web;
+      if (http_port >= 0) {
+        http::HttpOptions ho;
+        ho.address = http_address;
+        ho.port = static_cast<std::uint16_t>(http_port);
+        web.emplace(ho);
+        mountRoutes(*web, db);
+        if (auto e = web->start()) {
+          std::fprintf(stderr, "ghostball-server: %s\n", e->c_str());
+          return 1;
+        }
+        writePortFile(http_port_file, web->port());
       }
+      writePortFile(port_file, server.port());
       std::printf("ghostball-server listening on %s:%u\n", host.c_str(), server.port());
+      if (web) {
+        std::printf("ghostball-server viewer at http://%s:%u/\n", http_address.c_str(),
+                    web->port());
+      }
       std::fflush(stdout);
       std::signal(SIGINT, onSignal);
       std::signal(SIGTERM, onSignal);
       while (g_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (web) web->stop();
       server.stop();
       return 0;
     }

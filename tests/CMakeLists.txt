@@ -47,9 +47,11 @@ catch_discover_tests(ghostball_tests)
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # The reference server over real loopback TCP, and the kill -9 test that spawns ghostball-server.
-add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp)
+# Also the HTTP listener (server-sim/http) over loopback.
+add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp
+  http_server_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghostball_server_tests PRIVATE ghostball_server Catch2::Catch2
+target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_http Catch2::Catch2
   ghostball_warnings)
 target_compile_definitions(ghostball_server_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
