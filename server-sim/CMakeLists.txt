@@ -17,9 +17,11 @@ target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules 
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
 add_executable(ghostball-server main.cpp)
-target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http CLI11::CLI11
-  ghostball_warnings)
+target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http
+  ghostball_xmlrpc_server CLI11::CLI11 ghostball_warnings)
 
 # A benchmark, not a test: 64 concurrent random-vs-random games, and the loopback round trip.
 add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE ghostball_server ghostball_warnings)
+
+add_subdirectory(xmlrpc)

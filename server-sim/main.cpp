@@ -15,6 +15,8 @@
 #include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
+#include "server-sim/xmlrpc/api_pl_route.h"
+#include "server-sim/xmlrpc/server_backend.h"
 
 using namespace ghostball;
 using namespace ghostball::server;
@@ -157,6 +159,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());
         return 1;
       }
+      // FastFiz's XML-RPC agent API at /api.pl, over the same server core as the JSON protocol.
+      std::optional<xmlrpc::ServerBackend> xmlrpc_backend;
+      std::optional<xmlrpc::XmlRpcApi> xmlrpc_api;
       std::optional<http::HttpServer> web;
       if (http_port >= 0) {
         http::HttpOptions ho;
@@ -164,6 +169,9 @@ int main(int argc, char** argv) {
         ho.port = static_cast<std::uint16_t>(http_port);
         web.emplace(ho);
         mountRoutes(*web, db);
+        xmlrpc_backend.emplace(server);
+        xmlrpc_api.emplace(*xmlrpc_backend);
+        web->route(xmlrpc::kApiPath, xmlrpc::apiPlHandler(*xmlrpc_api));
         if (auto e = web->start()) {
           std::fprintf(stderr, "ghostball-server: %s\n", e->c_str());
           return 1;

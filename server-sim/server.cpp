@@ -101,7 +101,10 @@ class Server::ConnHandler : public protocol::SessionHandler,
     remote_ = s.remote();
   }
 
-  void onMessage(protocol::Session&, json j) override {
+  void onMessage(protocol::Session&, json j) override { handle(std::move(j)); }
+
+  // A request line's JSON, from the session or a LocalConnection.
+  void handle(json j) {
     auto decoded = protocol::fromJson(j);
     if (!decoded) {
       reject(protocol::errorFor(j, decoded.error()));
@@ -163,7 +166,10 @@ class Server::ConnHandler : public protocol::SessionHandler,
   }
 
   void send(const Message& m) {
-    if (auto s = session_.lock()) s->send(protocol::toJson(m));
+    if (auto s = session_.lock())
+      s->send(protocol::toJson(m));
+    else if (sink_)
+      sink_(m);
   }
   // Every rejected client input is a warning.
   void reject(const protocol::ErrorResponse& e) {
@@ -177,6 +183,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
   std::shared_ptr<protocol::Session> session() const { return session_.lock(); }
 
   Server& server_;
+  std::function<void(const Message&)> sink_;  // a LocalConnection's (set before first use)
   std::weak_ptr<protocol::Session> session_;
   std::string remote_;
   bool hello_ = false;                     // strand only
@@ -292,6 +299,29 @@ void Server::stop() {
   poll_timer_.reset();
   db_.reset();
   spdlog::info("ghostball-server stopped");
+}
+
+std::shared_ptr<Server::LocalConnection> Server::connectLocal(
+    std::function<void(const protocol::Message&)> sink) {
+  auto h = std::make_shared<ConnHandler>(*this);
+  h->sink_ = std::move(sink);
+  h->remote_ = "local";
+  h->hello_ = true;
+  return std::shared_ptr<LocalConnection>(new LocalConnection(std::move(h)));
+}
+
+Server::LocalConnection::~LocalConnection() {
+  handler_->server_.dropConn(handler_.get(), handler_->agent_id_.load());
+}
+
+void Server::LocalConnection::request(const protocol::Message& m) {
+  if (handler_->server_.stopping_.load()) {
+    handler_->send(protocol::ErrorResponse{protocol::messageId(m),
+                                           Error{ErrorCode::kShuttingDown, "server stopping"}});
+    return;
+  }
+  // Through the JSON form, so a gateway's request gets exactly a socket request's checks.
+  handler_->handle(protocol::toJson(m));
 }
 
 std::size_t Server::activeGames() {

@@ -23,6 +23,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -64,6 +65,8 @@ struct ServerOptions {
 };
 
 class Server {
+  class ConnHandler;
+
  public:
   explicit Server(ServerOptions options);
   ~Server();  // stop()
@@ -84,6 +87,26 @@ class Server {
 
   // For tests: the number of games currently being played, and of finished matches.
   std::size_t activeGames();
+
+  // A connection without a socket, for gateways that speak another wire format (the XML-RPC
+  // API, server-sim/xmlrpc/): a request takes a protocol connection's path (strict decoding,
+  // the registration check, the same handlers) as if hello had been said, and every message the
+  // server would send on the connection goes to the sink, on any thread. It gets no notices
+  // and cannot long-poll (get_shot answers at once). Dropping the last pointer closes it.
+  class LocalConnection {
+   public:
+    ~LocalConnection();
+    LocalConnection(const LocalConnection&) = delete;
+    LocalConnection& operator=(const LocalConnection&) = delete;
+    // One request at a time per connection (the caller serialises, as a socket's strand does).
+    void request(const protocol::Message& m);
+
+   private:
+    friend class Server;
+    explicit LocalConnection(std::shared_ptr<ConnHandler> handler) : handler_(std::move(handler)) {}
+    std::shared_ptr<ConnHandler> handler_;
+  };
+  std::shared_ptr<LocalConnection> connectLocal(std::function<void(const protocol::Message&)> sink);
 
  private:
   class ConnHandler;

@@ -1,0 +1,61 @@
+// AgentBackend on the reference server: every XML-RPC call becomes the JSON protocol's request on
+// one of the server's in-process connections (Server::connectLocal), so XML-RPC agents and
+// JSON agents meet the same handlers, clocks, noise, records and error checks.
+//
+// Authentication: an agent that registered or authenticated once keeps a local connection bound
+// to its id, with a keyed BLAKE2b digest of the password it used; later calls whose password has
+// the same digest reuse it. Any other password is checked by registering (agent name, config) on a
+// fresh connection, i.e. against the stored Argon2 hash; an unknown agent id is "Bad password".
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "server-sim/server.h"
+#include "server-sim/xmlrpc/agent_backend.h"
+
+namespace ghostball::server::xmlrpc {
+
+class ServerBackend : public AgentBackend {
+ public:
+  // `server` must be started and outlive this backend.
+  explicit ServerBackend(Server& server,
+                         std::chrono::milliseconds call_timeout = std::chrono::seconds(30));
+  ~ServerBackend() override;
+
+  protocol::Result<protocol::RegisterAgentResult> registerAgent(
+      const protocol::RegisterAgent& request) override;
+  protocol::Result<protocol::GetShotResult> getShot(std::int64_t agent_id,
+                                                    const std::string& password) override;
+  protocol::Result<protocol::SubmitShotResult> submitShot(
+      std::int64_t agent_id, const std::string& password,
+      const protocol::SubmitShot& request) override;
+
+ private:
+  using Digest = std::array<unsigned char, 32>;
+  struct Channel;  // one local connection and the reply it waits for
+  struct Agent {
+    std::shared_ptr<Channel> channel;
+    Digest digest{};
+  };
+
+  std::shared_ptr<Channel> open();
+  protocol::Result<protocol::Message> call(Channel& c, protocol::Message request);
+  // The agent's channel for this password, authenticating when needed.
+  protocol::Result<std::shared_ptr<Channel>> channelFor(std::int64_t agent_id,
+                                                        const std::string& password);
+  Digest digest(const std::string& password) const;
+
+  Server& server_;
+  std::chrono::milliseconds call_timeout_;
+  std::array<unsigned char, 32> key_{};  // per process: digests never leave memory
+  std::mutex mu_;
+  std::map<std::int64_t, Agent> agents_;
+};
+
+}  // namespace ghostball::server::xmlrpc
