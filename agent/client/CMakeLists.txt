@@ -4,6 +4,13 @@ add_library(ghostball_agent_client agent_client.cpp)
 target_link_libraries(ghostball_agent_client PUBLIC ghostball_agent ghostball_protocol
   PRIVATE spdlog::spdlog ghostball_warnings)
 
+# FastFiz's XML-RPC client side (--xmlrpc URL): HTTP POST over Beast, XML by xmlrpc-c.
+include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
+add_library(ghostball_agent_xmlrpc xmlrpc_transport.cpp xmlrpc_agent.cpp)
+target_link_libraries(ghostball_agent_xmlrpc PUBLIC ghostball_agent_client
+  PRIVATE ghostball_xmlrpc_c spdlog::spdlog ghostball_warnings)
+
 add_executable(ghostball-agent main.cpp)
-target_link_libraries(ghostball-agent PRIVATE ghostball_agent_client spdlog::spdlog CLI11::CLI11
+target_link_libraries(ghostball-agent PRIVATE ghostball_agent_client ghostball_agent_xmlrpc
+  spdlog::spdlog CLI11::CLI11
   ghostball_warnings)

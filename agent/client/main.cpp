@@ -3,6 +3,7 @@
 // Events go to stdout as key=value lines (see agent/client/agent_client.h), logs to stderr.
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <csignal>
 #include <iostream>
 #include <thread>
@@ -13,6 +14,7 @@
 #include <boost/asio/signal_set.hpp>
 
 #include "agent/client/agent_client.h"
+#include "agent/client/xmlrpc_agent.h"
 #include "agent/player.h"
 
 int main(int argc, char** argv) {
@@ -25,6 +27,12 @@ int main(int argc, char** argv) {
   std::int64_t request_timeout_ms = o.connection.request_timeout.count();
   std::int64_t keepalive_ms = o.connection.keepalive_interval.count();
   std::string log_level = "info";
+  std::string xmlrpc_url;
+  std::int64_t xmlrpc_idle_ms = 5'000;
+  app.add_option("--xmlrpc", xmlrpc_url,
+                 "Play a FastFiz XML-RPC server at this URL (http://host:port/api.pl) instead");
+  app.add_option("--xmlrpc-idle-ms", xmlrpc_idle_ms, "--xmlrpc: pause between idle polls (ms)")
+      ->capture_default_str();
   app.add_option("--host", o.host, "Server address")->capture_default_str();
   app.add_option("--port", o.port, "Server port")->capture_default_str();
   app.add_option("--name", o.name, "Agent name (1..64 bytes)")->required();
@@ -58,6 +66,25 @@ int main(int argc, char** argv) {
   o.poll_wait = std::chrono::milliseconds(poll_ms);
   o.connection.request_timeout = std::chrono::milliseconds(request_timeout_ms);
   o.connection.keepalive_interval = std::chrono::milliseconds(keepalive_ms);
+
+  if (!xmlrpc_url.empty()) {
+    static std::atomic<bool> stop{false};
+    std::signal(SIGINT, [](int) { stop.store(true); });
+    std::signal(SIGTERM, [](int) { stop.store(true); });
+    agent::XmlRpcAgentOptions x;
+    x.url = xmlrpc_url;
+    x.name = o.name;
+    x.password = o.password;
+    x.owner = o.owner;
+    x.config = o.config;
+    x.idle_sleep = std::chrono::milliseconds(xmlrpc_idle_ms);
+    x.request_timeout = o.connection.request_timeout;
+    x.clock_margin = o.clock_margin;
+    x.max_think = o.max_think;
+    agent::XmlRpcAgent xa(agent::makePlayer(player, seed), x);
+    return xa.run(
+        stop, [](const agent::AgentEvent& e) { std::cout << agent::formatEvent(e) << std::endl; });
+  }
 
   boost::asio::io_context io;  // the I/O thread is this one; the player has its own worker
   auto client = agent::AgentClient::create(io.get_executor(), agent::makePlayer(player, seed), o);
