@@ -1,4 +1,5 @@
-# libFuzzer targets for every parser (physics/table_codec, physics/noise, rules/game_codec).
+# libFuzzer targets for every parser (physics/table_codec, physics/noise, rules/game_codec, and
+# the XML-RPC API of server-sim/xmlrpc).
 # Configure a separate build with clang:
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGHOSTBALL_FUZZ=ON \
 #     -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -14,3 +15,9 @@ foreach(t IN LISTS GHOSTBALL_FUZZ_TARGETS)
   target_link_libraries(${t} PRIVATE ghostball_rules ghostball_physics ghostball_warnings)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# FastFiz's XML-RPC bodies (server-sim/xmlrpc/xmlrpc_api) through Debian's xmlrpc-c.
+add_executable(fuzz_xmlrpc fuzz_xmlrpc.cpp)
+target_link_libraries(fuzz_xmlrpc PRIVATE ghostball_xmlrpc_api ghostball_xmlrpc_c ghostball_rules
+  ghostball_warnings)
+target_link_options(fuzz_xmlrpc PRIVATE -fsanitize=fuzzer)

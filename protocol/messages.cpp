@@ -23,8 +23,6 @@ namespace {
 constexpr std::array<std::string_view, 3> kStatusNames = {"accepted", "shot_impossible_resubmit",
                                                           "time_expired"};
 
-constexpr auto kIdMax = static_cast<std::int64_t>(kMaxRequestId);
-
 // --- Encoding --------------------------------------------------------------------------------
 
 json head(std::string_view type, RequestId id) {

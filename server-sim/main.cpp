@@ -105,6 +105,9 @@ int main(int argc, char** argv) {
   serve->add_option("--http-address", http_address, "address the HTTP port listens on");
   serve->add_option("--http-port-file", http_port_file, "write the bound HTTP port to this file");
   serve->add_option("--log-level", log_level, "trace|debug|info|warn|error|off");
+  bool no_admin = false;
+  serve->add_flag("--no-admin", no_admin,
+                  "refuse admin requests on the agent port (use the subcommands on the file)");
   serve->add_flag("--fast-kdf", fast_kdf,
                   "hash passwords at libsodium's minimal cost (tests and benchmarks only)");
 
@@ -154,6 +157,7 @@ int main(int argc, char** argv) {
       o.port = static_cast<std::uint16_t>(port);
       o.workers = workers;
       if (fast_kdf) o.kdf = KdfCost::minimal();
+      o.allow_admin = !no_admin;
       Server server(o);
       if (auto e = server.start()) {
         std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());

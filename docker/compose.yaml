@@ -1,0 +1,60 @@
+# A server and two agents playing a match (docker/README.md):
+#   docker compose -f docker/compose.yaml up --build
+# The records are in the ghostball-data volume; the viewer (and FastFiz's /api.pl) on
+# http://localhost:8080/, the JSON agent protocol on localhost:4590.
+x-agent: &agent
+  build:
+    context: ..
+    dockerfile: docker/Dockerfile
+    target: agent
+  image: ghostball-agent:latest
+  restart: on-failure
+  depends_on:
+    server:
+      condition: service_healthy
+
+services:
+  server:
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+      target: server
+    image: ghostball-server:latest
+    restart: unless-stopped
+    volumes:
+      - ghostball-data:/data
+    ports:
+      - "${GHOSTBALL_PORT:-4590}:4590"       # JSON agent protocol
+      - "${GHOSTBALL_HTTP_PORT:-8080}:8080"  # viewer, /api/health, FastFiz XML-RPC /api.pl
+    healthcheck:
+      # The slim image has no curl; bash's /dev/tcp checks that the HTTP port accepts.
+      test: ["CMD", "bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080"]
+      interval: 2s
+      timeout: 2s
+      retries: 15
+
+  # Schedules the match in the database the server watches, then exits.
+  match:
+    image: ghostball-server:latest
+    volumes:
+      - ghostball-data:/data
+    depends_on:
+      server:
+        condition: service_healthy
+    command: ["create-match", "--db", "/data/ghostball.db", "--games", "${GHOSTBALL_GAMES:-4}",
+              "--clock", "600", "alice", "bob"]
+    restart: "no"
+
+  alice:
+    <<: *agent
+    command: ["--host", "server", "--port", "4590", "--name", "alice",
+              "--password", "${ALICE_PASSWORD:-alice-secret}", "--player", "greedy"]
+
+  # bob speaks FastFiz's XML-RPC API, as an old FastFiz client would.
+  bob:
+    <<: *agent
+    command: ["--xmlrpc", "http://server:8080/api.pl", "--name", "bob",
+              "--password", "${BOB_PASSWORD:-bob-secret}", "--player", "greedy", "--seed", "2"]
+
+volumes:
+  ghostball-data:

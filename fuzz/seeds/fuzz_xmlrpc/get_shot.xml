@@ -1,0 +1,1 @@
+<?xml version="1.0"?><methodCall><methodName>get_shot</methodName><params><param><value><i4>3</i4></value></param><param><value><string>2 0.5 0.5 0.1 0.125 0.075</string></value></param></params></methodCall>

@@ -1,0 +1,1 @@
+<?xml version="1.0"?><methodCall><methodName>register_agent</methodName><params><param><value><string>bob</string></value></param><param><value><string></string></value></param><param><value><string>pw</string></value></param><param><value><string></string></value></param></params></methodCall>
