@@ -5,6 +5,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libgsl-dev libboost-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev
   libsqlite3-dev libsodium-dev  # the reference server's records and password hashing
+  libxmlrpc-c++8-dev  # FastFiz's XML-RPC API (server /api.pl, ghostball-agent --xmlrpc)
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for scripts/fuzz.sh
 )
 missing=()
