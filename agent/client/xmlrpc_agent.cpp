@@ -180,8 +180,8 @@ struct XmlRpcAgent::Impl {
         fatal("the server refused a concession");
         return false;
       }
-      // AIBase::reComputeShot: the same shot up to max_retries times, then a concession.
-      if (retries + 1 >= o.max_retries) {
+      // AIBase::reComputeShot: the same shot again up to max_retries times, then a concession.
+      if (retries >= o.max_retries) {
         shot = concession();
         shot.time_spent = think_ms / 1000.0;
       }
