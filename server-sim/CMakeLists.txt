@@ -16,9 +16,25 @@ target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
+# The replay viewer (issue 6): its page and scripts are embedded into the binary at build time.
+set(VIEWER_ASSETS index.html viewer.js motion.js style.css)
+set(VIEWER_ASSET_PATHS ${VIEWER_ASSETS})
+list(TRANSFORM VIEWER_ASSET_PATHS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
+string(REPLACE ";" "," VIEWER_ASSET_LIST "${VIEWER_ASSETS}")
+set(VIEWER_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets_data.cpp)
+add_custom_command(OUTPUT ${VIEWER_ASSETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_ASSETS_CPP} -DSRC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/viewer
+    -DFILES=${VIEWER_ASSET_LIST} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
+  DEPENDS ${VIEWER_ASSET_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
+  COMMENT "Embedding the viewer's assets" VERBATIM)
+add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp ${VIEWER_ASSETS_CPP})
+target_include_directories(ghostball_viewer PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_viewer PUBLIC ghostball_server ghostball_http
+  PRIVATE ghostball_warnings)
+
 add_executable(ghostball-server main.cpp)
-target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http CLI11::CLI11
-  ghostball_warnings)
+target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http ghostball_viewer
+  CLI11::CLI11 ghostball_warnings)
 
 # A benchmark, not a test: 64 concurrent random-vs-random games, and the loopback round trip.
 add_executable(server_bench server_bench.cpp)

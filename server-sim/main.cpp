@@ -15,6 +15,7 @@
 #include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
+#include "server-sim/viewer/viewer_api.h"
 
 using namespace ghostball;
 using namespace ghostball::server;
@@ -62,9 +63,10 @@ void writePortFile(const std::string& path, unsigned port) {
 }
 
 // The HTTP routes of `serve`.
-void mountRoutes(http::HttpServer& web, const std::string& /*db_path*/) {
+void mountRoutes(http::HttpServer& web, const std::string& db_path) {
   web.route("/api/health",
             [](const http::Request&) { return http::Response::json(R"({"ok":true})"); });
+  viewer::mountViewer(web, db_path);
 }
 
 std::atomic<int> g_signal{0};
