@@ -27,7 +27,8 @@ add_custom_command(OUTPUT ${VIEWER_ASSETS_CPP}
     -DFILES=${VIEWER_ASSET_LIST} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
   DEPENDS ${VIEWER_ASSET_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
   COMMENT "Embedding the viewer's assets" VERBATIM)
-add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp ${VIEWER_ASSETS_CPP})
+add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp viewer/recorded_shot.cpp
+  ${VIEWER_ASSETS_CPP})
 target_include_directories(ghostball_viewer PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_viewer PUBLIC ghostball_server ghostball_http
   PRIVATE ghostball_warnings)

@@ -57,3 +57,16 @@ target_compile_definitions(ghostball_server_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
 add_dependencies(ghostball_server_tests ghostball-server)
 catch_discover_tests(ghostball_server_tests)
+
+# The replay viewer in a real headless Chromium: node runs tests/browser/viewer.test.mjs with
+# playwright-core from tests/browser/node_modules and Debian's /usr/bin/chromium (both installed
+# by scripts/setup.sh); the test exits 77 (skipped) when either is missing. It plays a recorded
+# game with `ghostball match`, serves it with ghostball-server and saves viewer-mid-shot.png here.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME browser_viewer COMMAND ${NODE_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer.test.mjs --server $<TARGET_FILE:ghostball-server>
+    --cli $<TARGET_FILE:ghostball> --agent $<TARGET_FILE:ghostball-agent>
+    --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(browser_viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
+endif()

@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "physics/table.h"
-#include "protocol/state_json.h"
 #include "server-sim/db.h"
 #include "server-sim/records.h"
 #include "server-sim/viewer/assets.h"
+#include "server-sim/viewer/recorded_shot.h"
 #include "server-sim/viewer/shot_replay.h"
 
 namespace ghostball::server::viewer {
@@ -186,49 +186,23 @@ class Api {
 
   // Shot k of game id simulated again, or an error response.
   std::variant<ShotReplay, Response> replay(std::int64_t id, std::int64_t k) {
-    std::string state_json, ruleset;
-    rules::GameShot shot;
-    bool executed = false;
+    std::variant<RecordedShot, RecordError> rec;
     {
       std::lock_guard lock(mu_);
-      Db& db = open();
-      auto g = db.prepare(
-          "SELECT m.ruleset FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
-      g.args(id);
-      if (!g.step()) return Response::jsonError(404, "no game " + std::to_string(id));
-      ruleset = g.text(0);
-      auto h = db.prepare(
-          "SELECT st.state_json, s.na, s.nb, s.ntheta, s.nphi, s.nv, s.cue_x, s.cue_y, s.ball, "
-          "s.pocket, s.decision, s.time_spent FROM shots s JOIN states st ON st.id=s.state_id "
-          "WHERE s.game_id=?1 ORDER BY s.id LIMIT 1 OFFSET ?2");
-      h.args(id, k - 1);
-      if (!h.step()) {
-        return Response::jsonError(
-            404, "game " + std::to_string(id) + " has no shot " + std::to_string(k));
-      }
-      state_json = h.text(0);
-      executed = !h.isNull(1);
-      if (executed) {
-        shot.params = {h.real(1), h.real(2), h.real(3), h.real(4), h.real(5)};
-        shot.cue_x = h.real(6);
-        shot.cue_y = h.real(7);
-        shot.ball = static_cast<physics::BallId>(h.integer(8));
-        shot.pocket = static_cast<physics::Pocket>(h.integer(9));
-        shot.decision = static_cast<rules::Decision>(h.integer(10));
-        shot.time_spent = h.real(11);
-      }
+      rec = loadRecordedShot(open(), id, k);
     }
-    auto state = protocol::gameStateFromJson(json::parse(state_json));
-    if (!state) return Response::jsonError(500, "recorded state unreadable");
-    if (!executed) {
+    if (const auto* e = std::get_if<RecordError>(&rec)) {
+      return Response::jsonError(e->status, e->message);
+    }
+    const RecordedShot& shot = std::get<RecordedShot>(rec);
+    if (!shot.ran) {
       ShotReplay r;
-      r.start = state->table;
-      r.end = state->table;
+      r.start = shot.before.table;
+      r.end = shot.before.table;
       r.error = "the submission ran no physics";
       return r;
     }
-    return replayShot(state.value(), shot,
-                      rulesetFromName(ruleset).value_or(rules::Ruleset::kFastFiz));
+    return replayShot(shot.before, shot.executed, shot.ruleset);
   }
 
  private:
