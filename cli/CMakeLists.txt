@@ -6,8 +6,15 @@ target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules g
   nlohmann_json::nlohmann_json
   PRIVATE ghostball_warnings)
 
+# `ghostball render` (issue 6): SVG pictures of positions and recorded shots; it re-simulates
+# shots with the viewer's replay code and reads the server's records.
+add_library(ghostball_render table_svg.cpp render.cpp)
+target_include_directories(ghostball_render PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_viewer CLI11::CLI11
+  PRIVATE ghostball_warnings)
+
 add_executable(ghostball main.cpp match.cpp selfplay.cpp)
-target_link_libraries(ghostball PRIVATE ghostball_tools ghostball_agent ghostball_protocol
-  CLI11::CLI11 ghostball_warnings)
+target_link_libraries(ghostball PRIVATE ghostball_tools ghostball_render ghostball_agent
+  ghostball_protocol CLI11::CLI11 ghostball_warnings)
 # `ghostball match` runs the ghostball-server and ghostball-agent executables of the same build
 # tree (found relative to its own path), which the default build target builds.

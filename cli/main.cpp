@@ -13,6 +13,7 @@
 #include "cli/conform.h"
 #include "cli/json_io.h"
 #include "cli/match.h"
+#include "cli/render.h"
 #include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
@@ -200,11 +201,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.002, 0.1))
       ->capture_default_str();
 
+  cli::RenderOptions render_o;
+  auto* render = cli::addRenderCommand(app, render_o);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*demo) return runDemo(demo_seed);
     if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
+    if (*render) return cli::runRender(render_o, std::cout, std::cerr);
     if (*match) return cli::runMatch(match_o);
     if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);

@@ -22,7 +22,12 @@ ShotReplay replayShot(const rules::GameState& before, const rules::GameShot& exe
   r.start = placed.table;
   r.end = placed.table;
   if (!report.needs_physics) {
-    r.error = "the submission needed no physics";
+    static constexpr const char* kResults[] = {"ok", "ok_lost_turn", "bad_params",
+                                               "shot_impossible", "timeout"};
+    const auto result = static_cast<std::size_t>(report.result);
+    r.error = std::string("the rules ran no physics (result ") +
+              (result < std::size(kResults) ? kResults[result] : "?") +
+              "; bad_params: the parameters or the cue placement are not allowed)";
     return r;
   }
   physics::Simulator sim;

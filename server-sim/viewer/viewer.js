@@ -435,12 +435,20 @@ async function refreshMatches() {
   drawMatchList();
 }
 
+// The game index.html started fetching, once, if it is this one.
+function prefetched(id) {
+  const p = window.ghostballPrefetch;
+  if (!p || p.id !== id) return null;
+  window.ghostballPrefetch = null;
+  return p.game.then((g) => g ?? getJson(`/api/games/${id}`));
+}
+
 async function loadGame(id, k = 1, t = 0) {
   const t0 = performance.now();
   view.gameId = id;
   view.replays.clear();
   // The match list comes along (it may not know a game that has just started).
-  const [game] = await Promise.all([getJson(`/api/games/${id}`), refreshMatches()]);
+  const [game] = await Promise.all([prefetched(id) ?? getJson(`/api/games/${id}`), refreshMatches()]);
   view.game = game;
   view.timings.gameFetchedMs = performance.now() - t0;
   await goto(k, t);

@@ -1,0 +1,182 @@
+#include "cli/render.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli/analyze.h"
+#include "physics/motion.h"
+#include "server-sim/db.h"
+#include "server-sim/viewer/recorded_shot.h"
+
+namespace ghostball::cli {
+
+namespace {
+
+using server::viewer::ShotReplay;
+
+physics::ShotParams parseParams(const std::string& text) {
+  std::istringstream in(text);
+  physics::ShotParams p;
+  std::string extra;
+  if (!(in >> p.a >> p.b >> p.theta >> p.phi >> p.v) || (in >> extra)) {
+    throw std::runtime_error("--params wants five numbers \"a b theta phi v\" (mm mm deg deg m/s)");
+  }
+  return p;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string paramsText(const physics::ShotParams& p) {
+  return "a " + fixed(p.a, 1) + " mm, b " + fixed(p.b, 1) + " mm, θ " + fixed(p.theta, 1) +
+         "°, φ " + fixed(p.phi, 1) + "°, v " + fixed(p.v, 2) + " m/s";
+}
+
+void addHeat(TableSvg& svg, const rules::GameState& state, double cell) {
+  agent::position::PixelOptions po;
+  po.cell = cell;
+  po.pocketable = playerMask(state);
+  svg.heatMap(agent::position::pixelRating(state.table, po));
+}
+
+}  // namespace
+
+void drawTrajectories(TableSvg& svg, const ShotReplay& replay, double step_s) {
+  if (!replay.simulated) return;
+  std::vector<double> times;
+  for (double t = 0.0; t < replay.summary.duration; t += step_s) times.push_back(t);
+  for (const physics::Event& e : replay.events) times.push_back(e.time);
+  times.push_back(replay.summary.duration);
+  std::sort(times.begin(), times.end());
+  std::vector<std::vector<physics::Vec2>> paths(static_cast<std::size_t>(replay.start.count));
+  for (double t : times) {
+    const physics::TableState at = server::viewer::positionsAt(replay, t);
+    for (int i = 0; i < at.count; ++i) {
+      const physics::Ball& b = at.balls[i];
+      if (!physics::isInPlay(b.state) && !physics::isPocketed(b.state)) continue;
+      auto& path = paths[static_cast<std::size_t>(i)];
+      if (path.empty() || path.back().x != b.pos.x || path.back().y != b.pos.y) {
+        path.push_back(b.pos);
+      }
+    }
+  }
+  for (int i = 0; i < replay.start.count; ++i) {
+    const auto& path = paths[static_cast<std::size_t>(i)];
+    if (path.size() < 2) continue;
+    const physics::Ball& end = replay.end.balls[i];
+    svg.trajectory(end.id, path);
+    if (physics::isInPlay(end.state)) svg.restingPlace(end.id, end.pos);
+  }
+}
+
+CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
+  auto* r = app.add_subcommand(
+      "render", "SVG of a GameState (optionally a shot from it) or of a recorded game's shot");
+  r->add_option("state", o.state, "FastFiz GameState string, or a file with one");
+  r->add_option("--params", o.params, "Simulate this shot from STATE: \"a b theta phi v\"");
+  r->add_option("--cue", o.cue, "Cue placement \"x y\" (m) if STATE needs one (default: as is)");
+  r->add_option("--db", o.db, "The server's SQLite records");
+  r->add_option("--game", o.game, "Game id in --db");
+  r->add_option("--shot", o.shot, "Shot number K in the game (from 1, as the viewer counts)");
+  r->add_flag("--heat", o.heat, "Add the position rating heat map for the player to move");
+  r->add_flag("--zones", o.zones, "Add the shape zones (not available in this build)");
+  r->add_option("--cell", o.cell, "Heat map grid (m)")->capture_default_str();
+  r->add_option("--scale", o.px_per_m, "Pixels per metre")
+      ->check(CLI::Range(50.0, 2000.0))
+      ->capture_default_str();
+  r->add_option("-o,--output", o.out, "Output SVG file (\"-\": stdout)")->required();
+  return r;
+}
+
+int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    if (o.zones) {
+      throw std::runtime_error(
+          "--zones: shape zones are not available in this build (agent/position/shape_zones.h "
+          "is not part of it yet)");
+    }
+    if (o.out.empty()) throw std::runtime_error("-o FILE is required (\"-\" for stdout)");
+    if (!(o.cell >= 0.002 && o.cell <= 0.2)) throw std::runtime_error("--cell: 0.002 to 0.2 m");
+    TableSvg svg(o.px_per_m);
+    if (!o.db.empty()) {
+      if (!o.state.empty() || !o.params.empty())
+        throw std::runtime_error("give either STATE [--params] or --db --game --shot, not both");
+      if (o.game <= 0 || o.shot <= 0)
+        throw std::runtime_error("--db needs --game ID and --shot K (from 1)");
+      if (!std::ifstream(o.db)) throw std::runtime_error("cannot open " + o.db);
+      server::Db db(o.db);
+      auto rec = server::viewer::loadRecordedShot(db, o.game, o.shot);
+      if (const auto* e = std::get_if<server::viewer::RecordError>(&rec))
+        throw std::runtime_error(e->message);
+      const auto& shot = std::get<server::viewer::RecordedShot>(rec);
+      auto result = db.prepare(
+          "SELECT s.result, a.name FROM shots s JOIN agents a ON a.id=s.agent_id "
+          "WHERE s.game_id=?1 ORDER BY s.id LIMIT 1 OFFSET ?2");
+      result.args(o.game, o.shot - 1);
+      const bool has = result.step();
+      if (o.heat) addHeat(svg, shot.before, o.cell);
+      svg.caption("game " + std::to_string(o.game) + ", shot " + std::to_string(o.shot) +
+                  (has ? " by " + result.text(1) + ": " + result.text(0) : std::string()));
+      if (shot.ran) {
+        const ShotReplay replay =
+            server::viewer::replayShot(shot.before, shot.executed, shot.ruleset);
+        drawTrajectories(svg, replay);
+        svg.balls(replay.start, shot.executed.ball, shot.executed.pocket);
+        svg.caption("called " + (shot.executed.ball == physics::kUnknownBall
+                                     ? std::string("nothing")
+                                     : std::to_string(shot.executed.ball) + " in " +
+                                           std::string(physics::pocketName(shot.executed.pocket))));
+        svg.caption("executed " + paramsText(shot.executed.params));
+      } else {
+        svg.balls(shot.before.table);
+        svg.caption("no physics: the submission was a decision, a concession or a timeout");
+      }
+    } else {
+      if (o.state.empty()) throw std::runtime_error("give a STATE, or --db --game --shot");
+      const rules::GameState state = loadGameState(o.state);
+      if (o.heat) addHeat(svg, state, o.cell);
+      if (!o.params.empty()) {
+        rules::GameShot shot;
+        shot.params = parseParams(o.params);
+        if (!o.cue.empty()) {
+          std::istringstream in(o.cue);
+          std::string extra;
+          if (!(in >> shot.cue_x >> shot.cue_y) || (in >> extra))
+            throw std::runtime_error("--cue wants two numbers \"x y\" (m)");
+        } else if (const physics::Ball* cue = state.table.find(physics::kCueBall)) {
+          shot.cue_x = cue->pos.x;
+          shot.cue_y = cue->pos.y;
+        }
+        const ShotReplay replay = server::viewer::replayShot(state, shot, rules::Ruleset::kFastFiz);
+        if (!replay.simulated)
+          throw std::runtime_error("the shot cannot be played: " + replay.error);
+        drawTrajectories(svg, replay);
+        svg.balls(replay.start);
+        svg.caption(paramsText(shot.params));
+      } else {
+        svg.balls(state.table);
+      }
+    }
+    const std::string text = svg.str();
+    if (o.out == "-") {
+      out << text;
+    } else {
+      std::ofstream file(o.out);
+      if (!(file << text)) throw std::runtime_error("cannot write " + o.out);
+      out << "wrote " << o.out << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    err << "ghostball render: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace ghostball::cli
