@@ -47,12 +47,15 @@ catch_discover_tests(ghostball_tests)
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # The reference server over real loopback TCP, and the kill -9 test that spawns ghostball-server.
-# Also the HTTP listener (server-sim/http) over loopback.
+# Also the HTTP listener (server-sim/http) over loopback, and `ghostball render` (the executable,
+# its SVG read back by xmllint, compared with the records of a game it plays).
 add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp
-  http_server_test.cpp)
+  http_server_test.cpp render_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_http Catch2::Catch2
   ghostball_warnings)
+target_compile_definitions(ghostball_server_tests PRIVATE GHOSTBALL_CLI_EXE="$<TARGET_FILE:ghostball>")
+add_dependencies(ghostball_server_tests ghostball ghostball-agent)
 target_compile_definitions(ghostball_server_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
 add_dependencies(ghostball_server_tests ghostball-server)
