@@ -173,6 +173,8 @@ int main(int argc, char** argv) {
   match->add_option("--agent-bin", match_o.agent_bin, "ghostball-agent to run");
   match->add_option("--log-level", match_o.log_level, "Agents' log level (logs go to files)")
       ->capture_default_str();
+  match->add_flag("--view", match_o.view,
+                  "Keep the server's replay viewer running after the match (until Ctrl-C)");
 
   cli::SelfplayOptions self_o;
   auto* selfplay = app.add_subcommand(

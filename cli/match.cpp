@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -257,6 +258,18 @@ const char* reasonName(int r) {
   }
 }
 
+volatile std::sig_atomic_t g_interrupted = 0;
+void onInterrupt(int) {
+  g_interrupted = 1;
+}
+
+// Until SIGINT or SIGTERM.
+void waitForInterrupt() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  while (g_interrupted == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+}
+
 }  // namespace
 
 int runMatch(const MatchOptions& o) {
@@ -280,7 +293,9 @@ int runMatch(const MatchOptions& o) {
     fs::create_directories(dir);
   }
   const fs::path port_file = dir / "server.port";
+  const fs::path http_port_file = dir / "http.port";  // the replay viewer's port
   fs::remove(port_file);
+  fs::remove(http_port_file);
 
   std::vector<Child> children;
   const auto cleanup = [&children] {
@@ -293,11 +308,22 @@ int runMatch(const MatchOptions& o) {
   };
 
   try {
-    std::vector<std::string> server_args = {
-        server_bin,         "serve",       "--db",
-        db.string(),        "--host",      "127.0.0.1",
-        "--port",           "0",           "--port-file",
-        port_file.string(), "--log-level", o.log_level == "warn" ? "info" : o.log_level};
+    std::vector<std::string> server_args = {server_bin,
+                                            "serve",
+                                            "--db",
+                                            db.string(),
+                                            "--host",
+                                            "127.0.0.1",
+                                            "--port",
+                                            "0",
+                                            "--port-file",
+                                            port_file.string(),
+                                            "--log-level",
+                                            o.log_level == "warn" ? "info" : o.log_level,
+                                            "--http-port",
+                                            "0",
+                                            "--http-port-file",
+                                            http_port_file.string()};
     if (o.fast_kdf) server_args.push_back("--fast-kdf");
     children.push_back(spawn("server", server_args, dir / "server.log", false));
 
@@ -309,7 +335,16 @@ int runMatch(const MatchOptions& o) {
       if (in) in >> port;
       if (port.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    std::printf("server on 127.0.0.1:%s, records %s\n", port.c_str(), db.c_str());
+    std::string http_port;
+    for (const auto until = SteadyClock::now() + std::chrono::seconds(5); http_port.empty();) {
+      if (SteadyClock::now() > until) return fail("the server's HTTP port did not appear");
+      std::ifstream in(http_port_file);
+      if (in) in >> http_port;
+      if (http_port.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const std::string viewer = "http://127.0.0.1:" + http_port + "/";
+    std::printf("server on 127.0.0.1:%s, records %s\nviewer: %s (while the match runs)\n",
+                port.c_str(), db.c_str(), viewer.c_str());
 
     const std::string players[2] = {o.p1, o.p2};
     std::string names[2];
@@ -433,10 +468,24 @@ int runMatch(const MatchOptions& o) {
     }
 
     printResults(admin.call("results", {{"match_id", match_id}}));
+    // The server stops with the match unless --view; any server on the file shows the games.
+    std::printf("\nreplays%s:\n", o.view ? ""
+                                         : " (the server stops now: --view keeps it up, or run "
+                                           "`ghostball-server serve --db FILE --http-port 8080`)");
+    for (const auto& [id, no] : game_no) {
+      std::printf("  game %d: %s#game=%lld\n", no, viewer.c_str(), static_cast<long long>(id));
+    }
     std::printf(
         "\nrecords: %s (SQLite; `ghostball-server results --db %s --match %lld`, "
         "`ghostball-server export-game --db %s <game_id>`)\nlogs:    %s\n",
         db.c_str(), db.c_str(), static_cast<long long>(match_id), db.c_str(), dir.c_str());
+    if (o.view) {
+      for (std::size_t k = children.size(); k-- > 1;) terminate(children[k]);  // the agents
+      children.resize(1);
+      std::printf("\nviewer: %s — Ctrl-C to stop the server\n", viewer.c_str());
+      std::fflush(stdout);
+      waitForInterrupt();
+    }
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -23,6 +23,7 @@ struct MatchOptions {
   std::string server_bin;  // default: next to this executable's build tree, then PATH
   std::string agent_bin;
   std::string log_level = "warn";
+  bool view = false;  // keep the server and its replay viewer up after the match, until Ctrl-C
 };
 
 // 0 when every game finished; 1 on failure (a process died, timeout), with a message on stderr.
