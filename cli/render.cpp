@@ -50,17 +50,20 @@ void addHeat(TableSvg& svg, const rules::GameState& state, double cell) {
 
 void drawTrajectories(TableSvg& svg, const ShotReplay& replay, double step_s) {
   if (!replay.simulated) return;
-  std::vector<double> times;
-  for (double t = 0.0; t < replay.summary.duration; t += step_s) times.push_back(t);
-  for (const physics::Event& e : replay.events) times.push_back(e.time);
-  times.push_back(replay.summary.duration);
+  // Rolling balls move in straight lines (spec §4), so only event times and the sliding (curved)
+  // stretches need points: (time, is an event time).
+  std::vector<std::pair<double, bool>> times;
+  for (double t = 0.0; t < replay.summary.duration; t += step_s) times.emplace_back(t, false);
+  for (const physics::Event& e : replay.events) times.emplace_back(e.time, true);
+  times.emplace_back(replay.summary.duration, true);
   std::sort(times.begin(), times.end());
   std::vector<std::vector<physics::Vec2>> paths(static_cast<std::size_t>(replay.start.count));
-  for (double t : times) {
+  for (const auto& [t, event] : times) {
     const physics::TableState at = server::viewer::positionsAt(replay, t);
     for (int i = 0; i < at.count; ++i) {
       const physics::Ball& b = at.balls[i];
       if (!physics::isInPlay(b.state) && !physics::isPocketed(b.state)) continue;
+      if (!event && b.state != physics::BallState::kSliding) continue;
       auto& path = paths[static_cast<std::size_t>(i)];
       if (path.empty() || path.back().x != b.pos.x || path.back().y != b.pos.y) {
         path.push_back(b.pos);

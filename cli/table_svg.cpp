@@ -170,7 +170,7 @@ void TableSvg::caption(const std::string& text) {
   ++caption_lines_;
   caption_ +=
       "<text x=\"" + num(kRailPx) + "\" y=\"" + num(height_ + kCaptionPx * caption_lines_ - 4.0) +
-      "\" font-family=\"sans-serif\" font-size=\"13\" fill=\"#222\">" + escape(text) + "</text>\n";
+      "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#222\">" + escape(text) + "</text>\n";
 }
 
 std::string TableSvg::str() const {

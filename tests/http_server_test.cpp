@@ -108,9 +108,28 @@ TEST_CASE("http: keep-alive serves several requests on one connection; Connectio
           "[http]") {
   http::HttpServer web(http::HttpOptions{});
   web.route("/a", echo("a"));
+  web.route("/fixed", [](const http::Request&) {
+    http::Response r;
+    r.content_type = "text/plain";
+    r.body = "abcdefghijklmnopqrstuvwxyz";
+    return r;
+  });
   REQUIRE_FALSE(web.start().has_value());
   Client c(web.port());
   for (int i = 0; i < 5; ++i) CHECK(c.request(bhttp::verb::get, "/a").result_int() == 200);
+  // HEAD: the GET's length, no body, and the connection stays usable.
+  const std::size_t get_length = c.request(bhttp::verb::get, "/fixed").body().size();
+  REQUIRE(get_length == 26);
+  {
+    bhttp::request<bhttp::string_body> head{bhttp::verb::head, "/fixed", 11};
+    bhttp::write(c.socket, head);
+    bhttp::response_parser<bhttp::empty_body> parser;
+    parser.skip(true);  // a response to HEAD has no body whatever its Content-Length says
+    bhttp::read(c.socket, c.buffer, parser);
+    CHECK(parser.get().result_int() == 200);
+    CHECK(parser.get()[bhttp::field::content_length] == std::to_string(get_length));
+  }
+  CHECK(c.request(bhttp::verb::get, "/fixed").body().size() == get_length);
   auto last = c.request(bhttp::verb::get, "/a", "", false);
   CHECK_FALSE(last.keep_alive());
   // The server closed: the next read sees end of stream.

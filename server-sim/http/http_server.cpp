@@ -189,11 +189,12 @@ class Session : public std::enable_shared_from_this<Session> {
     request->body = std::move(req.body());
     const unsigned version = req.version();
     const bool keep_alive = req.keep_alive();
-    asio::post(*server_.pool, [self = shared_from_this(), request, version, keep_alive] {
+    const bool head = req.method() == bhttp::verb::head;
+    asio::post(*server_.pool, [self = shared_from_this(), request, version, keep_alive, head] {
       Response res = self->handle(*request);
       asio::post(self->stream_.get_executor(),
-                 [self, res = std::move(res), version, keep_alive]() mutable {
-                   self->reply(std::move(res), version, keep_alive);
+                 [self, res = std::move(res), version, keep_alive, head]() mutable {
+                   self->reply(std::move(res), version, keep_alive, head);
                  });
     });
   }
@@ -211,15 +212,20 @@ class Session : public std::enable_shared_from_this<Session> {
     }
   }
 
-  void reply(Response r, unsigned version, bool keep_alive) {
+  // `head`: the answer to a HEAD request — the GET's headers and length, no body.
+  void reply(Response r, unsigned version, bool keep_alive, bool head = false) {
     auto res = std::make_shared<bhttp::response<bhttp::string_body>>(
         static_cast<bhttp::status>(r.status), version);
     res->set(bhttp::field::server, server_.options.server_name);
     res->set(bhttp::field::content_type, r.content_type);
     for (const auto& [name, value] : r.headers) res->set(name, value);
     res->keep_alive(keep_alive && !server_.stopping.load());
-    res->body() = std::move(r.body);
-    res->prepare_payload();
+    if (head) {
+      res->content_length(r.body.size());
+    } else {
+      res->body() = std::move(r.body);
+      res->prepare_payload();
+    }
     stream_.expires_after(server_.options.write_timeout);
     bhttp::async_write(stream_, *res,
                        [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
@@ -323,8 +329,8 @@ std::optional<std::string> HttpServer::start() {
   if (!ec) acceptor->bind(at, ec);
   if (!ec) acceptor->listen(asio::socket_base::max_listen_connections, ec);
   if (ec) {
-    return "cannot listen for HTTP on " + m.options.address + ":" +
-           std::to_string(m.options.port) + ": " + ec.message();
+    return "cannot listen for HTTP on " + m.options.address + ":" + std::to_string(m.options.port) +
+           ": " + ec.message();
   }
   m.acceptor = std::move(acceptor);
   m.port = m.acceptor->local_endpoint().port();

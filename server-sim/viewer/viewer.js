@@ -193,7 +193,8 @@ function drawTraces(ctx, replay) {
   const ids = replay.trace[0].balls.map((b) => b[0]);
   ids.forEach((id, i) => {
     ctx.strokeStyle = id === 0 ? "rgba(255,255,255,0.7)" : colourOf(id);
-    ctx.globalAlpha = 0.6;
+    ctx.globalAlpha = 0.7;
+    ctx.lineWidth = 2;
     ctx.beginPath();
     let started = false;
     let last = null;
@@ -210,6 +211,7 @@ function drawTraces(ctx, replay) {
     }
     if (started) ctx.stroke();
     ctx.globalAlpha = 1;
+    ctx.lineWidth = 1;
   });
 }
 

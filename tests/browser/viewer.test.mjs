@@ -140,7 +140,7 @@ try {
     // CI runs as root, where Chromium's sandbox cannot start.
     args: process.getuid && process.getuid() === 0 ? ["--no-sandbox"] : [],
   });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 880 } });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 940 } });
   const pageErrors = [];
   page.on("pageerror", (e) => pageErrors.push(e.message));
 
