@@ -13,6 +13,7 @@
 #include "cli/conform.h"
 #include "cli/json_io.h"
 #include "cli/match.h"
+#include "cli/render.h"
 #include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
@@ -172,6 +173,8 @@ int main(int argc, char** argv) {
   match->add_option("--agent-bin", match_o.agent_bin, "ghostball-agent to run");
   match->add_option("--log-level", match_o.log_level, "Agents' log level (logs go to files)")
       ->capture_default_str();
+  match->add_flag("--view", match_o.view,
+                  "Keep the server's replay viewer running after the match (until Ctrl-C)");
 
   cli::SelfplayOptions self_o;
   auto* selfplay = app.add_subcommand(
@@ -200,11 +203,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.002, 0.1))
       ->capture_default_str();
 
+  cli::RenderOptions render_o;
+  auto* render = cli::addRenderCommand(app, render_o);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*demo) return runDemo(demo_seed);
     if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
+    if (*render) return cli::runRender(render_o, std::cout, std::cerr);
     if (*match) return cli::runMatch(match_o);
     if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);
