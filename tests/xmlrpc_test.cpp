@@ -440,3 +440,27 @@ TEST_CASE("xmlrpc: ghostball-agent --xmlrpc plays a full match against a JSON ag
   CHECK(trues == accepted_in_db);
   CHECK(falses == impossible_in_db);
 }
+
+// libcurl (the transport of xmlrpc-c's client, which FastFiz's client uses) sends
+// "Expect: 100-continue" with POST bodies over 1 KiB — a submit_shot is about 1.3 KiB — and waits
+// up to 1 s for "100 Continue" before sending the body; a listener that never answers it adds
+// that second to every submission, on the agent's clock. Hidden ([.]): server-sim/http does not
+// answer 100-continue yet (see the issue 7 report); run with "[expect]" once it does.
+TEST_CASE("xmlrpc: api.pl answers Expect: 100-continue before the body", "[.][xmlrpc][expect]") {
+  ServerProcess server("expect");
+  REQUIRE(server.http_port > 0);
+  HttpClient c(server.http_port);
+  const std::string body = call("get_shot", i4(1) + str("pw"));
+  const std::string head =
+      "POST /api.pl HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/xml\r\n"
+      "Expect: 100-continue\r\nContent-Length: " +
+      std::to_string(body.size()) + "\r\n\r\n";
+  asio::write(c.socket, asio::buffer(head));
+  timeval tv{2, 0};
+  ::setsockopt(c.socket.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  std::string got(64, '\0');
+  beast::error_code ec;
+  const std::size_t n = c.socket.read_some(asio::buffer(got), ec);
+  got.resize(ec ? 0 : n);
+  CHECK(got.rfind("HTTP/1.1 100 Continue\r\n", 0) == 0);
+}
