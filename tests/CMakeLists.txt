@@ -77,9 +77,10 @@ endif()
 # FastFiz's XML-RPC API (issue 7): ghostball-server and ghostball-agent --xmlrpc processes on
 # loopback, the exchange recorded and checked with xmlrpc-c's parser.
 include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
-add_executable(ghostball_xmlrpc_tests main.cpp xmlrpc_test.cpp xmlrpc_client_test.cpp)
+add_executable(ghostball_xmlrpc_tests main.cpp xmlrpc_test.cpp xmlrpc_client_test.cpp
+  xmlrpc_fastfiz_client_test.cpp)
 target_include_directories(ghostball_xmlrpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghostball_xmlrpc_tests PRIVATE ghostball_server ghostball_http ghostball_xmlrpc_c
+target_link_libraries(ghostball_xmlrpc_tests PRIVATE ghostball_server ghostball_http ghostball_xmlrpc_c_client
   Catch2::Catch2 ghostball_warnings)
 target_compile_definitions(ghostball_xmlrpc_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>"

@@ -441,11 +441,11 @@ TEST_CASE("xmlrpc: ghostball-agent --xmlrpc plays a full match against a JSON ag
   CHECK(falses == impossible_in_db);
 }
 
-// libcurl (the transport of xmlrpc-c's client, which FastFiz's client uses) sends
-// "Expect: 100-continue" with POST bodies over 1 KiB — a submit_shot is about 1.3 KiB — and waits
-// up to 1 s for "100 Continue" before sending the body; a listener that never answers it adds
-// that second to every submission, on the agent's clock. Hidden ([.]): server-sim/http does not
-// answer 100-continue yet (see the issue 7 report); run with "[expect]" once it does.
+// libcurl sends "Expect: 100-continue" with POST bodies over 1 KiB — a submit_shot is about
+// 1.3 KiB — unless told not to (xmlrpc-c's curl transport, FastFiz's stack, suppresses it), and
+// then waits up to 1 s for "100 Continue"; a listener that never answers adds that second to
+// every submission, on the agent's clock. Hidden ([.]): server-sim/http does not answer
+// 100-continue yet (docs/xmlrpc.md); run with "[expect]" once it does.
 TEST_CASE("xmlrpc: api.pl answers Expect: 100-continue before the body", "[.][xmlrpc][expect]") {
   ServerProcess server("expect");
   REQUIRE(server.http_port > 0);
