@@ -133,6 +133,11 @@ try {
   check((await api(`/api/games/${big.game_id}/shots/0/events`)).status === 400, "shot 0 → 400");
   check((await api(`/api/games/${big.game_id}/shots/100000/events`)).status === 404, "shot 100000 → 404");
   check((await api("/no/such/page")).status === 404, "unknown path → 404 JSON");
+  const posted = await fetch(`${base}/api/matches`, { method: "POST", body: "x" });
+  check(posted.status === 405 && "error" in (await posted.json()), "POST /api/matches → 405 JSON");
+  const big_body = await fetch(`${base}/api/matches`, { method: "POST", body: "x".repeat(2 << 20) })
+    .then((r) => r.status, (e) => `error ${e.message}`);
+  check(big_body === 413, `a 2 MiB request body → 413 (${big_body})`);
 
   browser = await chromium.launch({
     executablePath: chromiumPath,
