@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -232,6 +233,30 @@ TEST_CASE("http: clients vanishing mid-response or idling do not hurt the server
   web.stop();  // with open_conn still connected
   open_conn.socket.read_some(asio::buffer(&byte, 1), ec);
   CHECK(ec);
+}
+
+TEST_CASE("http: connections beyond max_connections get 503; a freed slot serves again", "[http]") {
+  http::HttpOptions o;
+  o.max_connections = 2;
+  http::HttpServer web(o);
+  web.route("/a", echo("a"));
+  REQUIRE_FALSE(web.start().has_value());
+  auto first = std::make_unique<Client>(web.port());
+  Client second(web.port());
+  CHECK(first->request(bhttp::verb::get, "/a").result_int() == 200);
+  CHECK(second.request(bhttp::verb::get, "/a").result_int() == 200);
+  {
+    Client third(web.port());
+    CHECK(third.read().result_int() == 503);
+  }
+  first.reset();  // the server sees EOF and ends that session
+  int status = 0;
+  for (int attempt = 0; attempt < 100 && status != 200; ++attempt) {
+    Client again(web.port());
+    status = again.request(bhttp::verb::get, "/a").result_int();
+    if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  CHECK(status == 200);
 }
 
 TEST_CASE("http: a port in use is reported, not thrown", "[http]") {

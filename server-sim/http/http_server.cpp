@@ -114,7 +114,7 @@ struct HttpServer::Impl {
   std::thread io_thread;
 
   void doAccept();
-  void track(const std::shared_ptr<Session>& s);
+  std::size_t track(const std::shared_ptr<Session>& s);  // live sessions, `s` included
   const Handler* find(std::string_view path) const;
 };
 
@@ -131,8 +131,15 @@ class Session : public std::enable_shared_from_this<Session> {
   Session(tcp::socket socket, HttpServer::Impl& server)
       : stream_(std::move(socket)), server_(server) {}
 
-  void start() {
-    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->doRead(); });
+  // `refuse`: the server is at max_connections; answer 503 without reading and close.
+  void start(bool refuse) {
+    asio::dispatch(stream_.get_executor(), [self = shared_from_this(), refuse] {
+      if (refuse) {
+        self->reply(Response::jsonError(503, "too many connections"), 11, false);
+      } else {
+        self->doRead();
+      }
+    });
   }
 
   // From any thread: closes the socket; pending operations finish with an error.
@@ -263,10 +270,11 @@ class Session : public std::enable_shared_from_this<Session> {
 
 }  // namespace
 
-void HttpServer::Impl::track(const std::shared_ptr<Session>& s) {
+std::size_t HttpServer::Impl::track(const std::shared_ptr<Session>& s) {
   std::lock_guard lock(mu);
   std::erase_if(sessions, [](const std::weak_ptr<Session>& w) { return w.expired(); });
   sessions.push_back(s);
+  return sessions.size();
 }
 
 void HttpServer::Impl::doAccept() {
@@ -274,8 +282,7 @@ void HttpServer::Impl::doAccept() {
     if (stopping.load() || !acceptor->is_open()) return;
     if (!ec) {
       auto s = std::make_shared<Session>(std::move(socket), *this);
-      track(s);
-      s->start();
+      s->start(track(s) > options.max_connections);
     } else {
       spdlog::warn("http: accept failed: {}", ec.message());
     }

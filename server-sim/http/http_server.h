@@ -10,6 +10,7 @@
 //    connection is closed after idle_timeout; each response must be written within
 //    write_timeout — a client that stops reading (or vanishes) just loses its connection;
 //  * request heads are capped at max_header_bytes (431) and bodies at max_body_bytes (413);
+//  * at most max_connections are served at once; one more gets 503 and is closed;
 //  * a handler that throws answers 500 with a JSON error; no route answers 404 JSON.
 #pragma once
 
@@ -63,6 +64,7 @@ struct HttpOptions {
   std::chrono::milliseconds idle_timeout{60'000};   // between keep-alive requests
   std::chrono::milliseconds write_timeout{15'000};  // a whole response
   int handler_threads = 2;
+  std::size_t max_connections = 256;      // beyond this a new connection is answered 503 and closed
   std::string server_name = "ghostball";  // the Server header
 };
 
