@@ -17,7 +17,7 @@ target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules 
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
 # The replay viewer (issue 6): its page and scripts are embedded into the binary at build time.
-set(VIEWER_ASSETS index.html viewer.js motion.js style.css)
+set(VIEWER_ASSETS index.html viewer.js motion.js table_canvas.js panel.js style.css)
 set(VIEWER_ASSET_PATHS ${VIEWER_ASSETS})
 list(TRANSFORM VIEWER_ASSET_PATHS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
 string(REPLACE ";" "," VIEWER_ASSET_LIST "${VIEWER_ASSETS}")

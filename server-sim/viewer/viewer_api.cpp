@@ -276,7 +276,7 @@ void mountViewer(http::HttpServer& web, const std::string& db_path) {
   web.route("/", [](const Request& r) {
     return isRead(r) ? asset("index.html") : Response::jsonError(405, "only GET");
   });
-  for (const char* name : {"viewer.js", "motion.js", "style.css"}) {
+  for (const char* name : {"viewer.js", "motion.js", "table_canvas.js", "panel.js", "style.css"}) {
     web.route(std::string("/") + name, [name](const Request& r) {
       return isRead(r) ? asset(name) : Response::jsonError(405, "only GET");
     });

@@ -2,7 +2,8 @@
 // binary, see assets.h) and the JSON API it reads the records through.
 //
 //   GET /                                       the single-page viewer
-//   GET /viewer.js /motion.js /style.css        its assets
+//   GET /viewer.js /motion.js /table_canvas.js  its assets
+//       /panel.js /style.css
 //   GET /api/matches                            every match with its games
 //   GET /api/games/ID                           a game: players, states (with clocks), shots
 //   GET /api/games/ID/shots/K/events            shot K (1-based, submission order) simulated
