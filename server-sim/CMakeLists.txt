@@ -4,14 +4,41 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
+# The HTTP listener (Boost.Beast) with a route table; the viewer and the XML-RPC API mount on it.
+find_package(Threads REQUIRED)
+add_library(ghostball_http http/http_server.cpp)
+target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
+
 add_library(ghostball_server db.cpp records.cpp password.cpp server.cpp bot.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
+# The replay viewer (issue 6): its page and scripts are embedded into the binary at build time.
+set(VIEWER_ASSETS index.html viewer.js motion.js table_canvas.js panel.js style.css)
+set(VIEWER_ASSET_PATHS ${VIEWER_ASSETS})
+list(TRANSFORM VIEWER_ASSET_PATHS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
+string(REPLACE ";" "," VIEWER_ASSET_LIST "${VIEWER_ASSETS}")
+set(VIEWER_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets_data.cpp)
+add_custom_command(OUTPUT ${VIEWER_ASSETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${VIEWER_ASSETS_CPP} -DSRC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/viewer
+    -DFILES=${VIEWER_ASSET_LIST} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
+  DEPENDS ${VIEWER_ASSET_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
+  COMMENT "Embedding the viewer's assets" VERBATIM)
+add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp viewer/recorded_shot.cpp
+  ${VIEWER_ASSETS_CPP})
+target_include_directories(ghostball_viewer PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_viewer PUBLIC ghostball_server ghostball_http
+  PRIVATE ghostball_warnings)
+
 add_executable(ghostball-server main.cpp)
-target_link_libraries(ghostball-server PRIVATE ghostball_server CLI11::CLI11 ghostball_warnings)
+target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http ghostball_viewer
+  ghostball_xmlrpc_server CLI11::CLI11 ghostball_warnings)
 
 # A benchmark, not a test: 64 concurrent random-vs-random games, and the loopback round trip.
 add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE ghostball_server ghostball_warnings)
+
+add_subdirectory(xmlrpc)

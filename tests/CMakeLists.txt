@@ -51,11 +51,43 @@ catch_discover_tests(ghostball_tests)
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # The reference server over real loopback TCP, and the kill -9 test that spawns ghostball-server.
-add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp)
+# Also the HTTP listener (server-sim/http) over loopback, and `ghostball render` (the executable,
+# its SVG read back by xmllint, compared with the records of a game it plays).
+add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp
+  http_server_test.cpp render_test.cpp viewer_replay_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghostball_server_tests PRIVATE ghostball_server Catch2::Catch2
-  ghostball_warnings)
+target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_http
+  ghostball_viewer Catch2::Catch2 ghostball_warnings)
+target_compile_definitions(ghostball_server_tests PRIVATE GHOSTBALL_CLI_EXE="$<TARGET_FILE:ghostball>")
+add_dependencies(ghostball_server_tests ghostball ghostball-agent)
 target_compile_definitions(ghostball_server_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
 add_dependencies(ghostball_server_tests ghostball-server)
 catch_discover_tests(ghostball_server_tests)
+
+# The replay viewer in a real headless Chromium: node runs tests/browser/viewer.test.mjs with
+# playwright-core from tests/browser/node_modules and Debian's /usr/bin/chromium (both installed
+# by scripts/setup.sh); the test exits 77 (skipped) when either is missing. It plays a recorded
+# game with `ghostball match`, serves it with ghostball-server and saves viewer-mid-shot.png here.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME browser_viewer COMMAND ${NODE_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer.test.mjs --server $<TARGET_FILE:ghostball-server>
+    --cli $<TARGET_FILE:ghostball> --agent $<TARGET_FILE:ghostball-agent>
+    --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(browser_viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
+endif()
+
+# FastFiz's XML-RPC API (issue 7): ghostball-server and ghostball-agent --xmlrpc processes on
+# loopback, the exchange recorded and checked with xmlrpc-c's parser.
+include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
+add_executable(ghostball_xmlrpc_tests main.cpp xmlrpc_test.cpp xmlrpc_client_test.cpp
+  xmlrpc_fastfiz_client_test.cpp)
+target_include_directories(ghostball_xmlrpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostball_xmlrpc_tests PRIVATE ghostball_server ghostball_http ghostball_xmlrpc_c_client
+  Catch2::Catch2 ghostball_warnings)
+target_compile_definitions(ghostball_xmlrpc_tests PRIVATE
+  GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>"
+  GHOSTBALL_AGENT_EXE="$<TARGET_FILE:ghostball-agent>")
+add_dependencies(ghostball_xmlrpc_tests ghostball-server ghostball-agent)
+catch_discover_tests(ghostball_xmlrpc_tests)
