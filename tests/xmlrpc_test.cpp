@@ -444,9 +444,8 @@ TEST_CASE("xmlrpc: ghostball-agent --xmlrpc plays a full match against a JSON ag
 // libcurl sends "Expect: 100-continue" with POST bodies over 1 KiB — a submit_shot is about
 // 1.3 KiB — unless told not to (xmlrpc-c's curl transport, FastFiz's stack, suppresses it), and
 // then waits up to 1 s for "100 Continue"; a listener that never answers adds that second to
-// every submission, on the agent's clock. Hidden ([.]): server-sim/http does not answer
-// 100-continue yet (docs/xmlrpc.md); run with "[expect]" once it does.
-TEST_CASE("xmlrpc: api.pl answers Expect: 100-continue before the body", "[.][xmlrpc][expect]") {
+// every submission, on the agent's clock.
+TEST_CASE("xmlrpc: api.pl answers Expect: 100-continue before the body", "[xmlrpc][expect]") {
   ServerProcess server("expect");
   REQUIRE(server.http_port > 0);
   HttpClient c(server.http_port);

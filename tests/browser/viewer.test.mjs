@@ -28,16 +28,18 @@ for (const key of ["server", "cli", "agent"]) {
   }
 }
 
+// CI sets GHOSTBALL_REQUIRE_BROWSER=1: there a missing browser is a failure, not a skip.
+const skipCode = process.env.GHOSTBALL_REQUIRE_BROWSER === "1" ? 1 : 77;
 let chromium;
 try {
   ({ chromium } = await import("playwright-core"));
 } catch {
   console.error("viewer.test: SKIP: playwright-core is not installed (npm ci in tests/browser; scripts/setup.sh does it)");
-  process.exit(77);
+  process.exit(skipCode);
 }
 if (!existsSync(chromiumPath)) {
   console.error(`viewer.test: SKIP: no Chromium at ${chromiumPath} (apt-get install chromium; scripts/setup.sh does it)`);
-  process.exit(77);
+  process.exit(skipCode);
 }
 
 // Tolerances. Positions from the records and from the re-simulation are the same doubles; the
