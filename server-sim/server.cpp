@@ -484,7 +484,7 @@ void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, int reason) 
       .run();
   spdlog::info("game {} end: winner {}, end reason {}", g.id,
                winner ? std::to_string(*winner) : std::string("none"), reason);
-  notifyEnded(g, winner, reason);
+  ended_unsent_.push_back(EndedNotice{g.id, {g.player[0], g.player[1]}, winner, reason});
   if (g.timer) g.timer->cancel();
   const auto match_id = g.match_id;
   games_.erase(g.id);  // g is gone
@@ -503,13 +503,16 @@ void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, int reason) 
   }
 }
 
-void Server::notifyEnded(const GameRt& g, std::optional<std::int64_t> winner, int reason) {
-  for (const auto player : g.player) {
-    auto a = agents_.find(player);
-    if (a == agents_.end()) continue;
-    for (auto* c : a->second.conns)
-      c->send(protocol::GameEnded{g.id, winner && *winner == player, reason});
+void Server::sendEndedNotices() {
+  for (const EndedNotice& n : ended_unsent_) {
+    for (const auto player : n.player) {
+      auto a = agents_.find(player);
+      if (a == agents_.end()) continue;
+      for (auto* c : a->second.conns)
+        c->send(protocol::GameEnded{n.game_id, n.winner && *n.winner == player, n.reason});
+    }
   }
+  ended_unsent_.clear();
 }
 
 const physics::Noise& Server::noiseFor(const GameRt& g) const {
@@ -614,9 +617,11 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
     const auto next_match = g.match_id;
     endGame(g, winner, reason);
     tx.commit();
+    sendEndedNotices();
     for (auto& [id, game] : games_)
       if (game->match_id == next_match && game->seq == 0 && !game->handed_out) announce(*game);
   } catch (const std::exception& e) {
+    ended_unsent_.clear();
     spdlog::error("game {}: recording a timeout failed: {}", game_id, e.what());
   }
 }
@@ -946,6 +951,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
       }
     }
     tx.commit();
+    sendEndedNotices();
     if (announce_game != 0) {
       announce(*games_.at(announce_game));
     } else {
@@ -958,6 +964,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
     else
       conn->send(protocol::SubmitShotResult{req.id, status});
   } catch (const std::exception& e) {
+    ended_unsent_.clear();
     spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
     conn->reject(req.id, ErrorCode::kInternalError, "database failure");
   }

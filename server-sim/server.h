@@ -162,7 +162,15 @@ class Server {
   protocol::PendingShot handOut(GameRt& g);
   GameRt* pendingFor(std::int64_t agent_id);
   const physics::Noise& noiseFor(const GameRt& g) const;
-  void notifyEnded(const GameRt& g, std::optional<std::int64_t> winner, int reason);
+  // game_ended notices wait for their transaction's commit: an agent is never told of a game
+  // end that a crash before the commit would lose (the game would resume after a restart).
+  struct EndedNotice {
+    std::int64_t game_id = 0;
+    std::int64_t player[2] = {0, 0};
+    std::optional<std::int64_t> winner;
+    int reason = 0;
+  };
+  void sendEndedNotices();  // after commit
   void dropConn(ConnHandler* conn, std::int64_t agent_id);
   nlohmann::json adminLocked(const std::string& command, const nlohmann::json& args);
 
@@ -185,6 +193,7 @@ class Server {
   std::atomic<bool> stopping_{false};
 
   std::mutex mu_;
+  std::vector<EndedNotice> ended_unsent_;  // games ended in the open transaction
   std::unique_ptr<Db> db_;
   std::map<std::int64_t, AgentRt> agents_;
   std::map<std::int64_t, MatchRt> matches_;
