@@ -13,9 +13,20 @@ add_library(ghostball_agent
   shots/step_tree.cpp
   position/pixel_rating.cpp
   break/stored_break.cpp
+  planner/params.cpp
+  planner/worker_pool.cpp
+  planner/rating.cpp
+  planner/aiming.cpp
+  planner/safety.cpp
+  planner/placement.cpp
+  planner/selection.cpp
+  planner/time_budget.cpp
+  planner/jpool_player.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
+find_package(Threads REQUIRED)
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
+  nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE ghostball_warnings)
 
 # Candidate-generation benchmark (issue 5): median time per seeded random position.

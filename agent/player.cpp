@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "agent/planner/jpool_player.h"
 #include "agent/players.h"
 #include "rules/game.h"
 
@@ -67,7 +68,7 @@ rules::GameShot Player::decision(const rules::GameState& state, const Clock&) {
 }
 
 std::vector<std::string> playerNames() {
-  return {"conceder", "random", "greedy"};
+  return {"conceder", "random", "greedy", "jpool"};
 }
 
 std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed) {
@@ -75,7 +76,8 @@ std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed) {
 }
 
 std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed,
-                                   const PlayerOptions&) {
+                                   const PlayerOptions& options) {
+  if (name == "jpool") return planner::makeJPoolPlayer(seed, options);
   if (name == "conceder") return std::make_unique<ConcederPlayer>();
   if (name == "random") return std::make_unique<RandomPlayer>(seed);
   if (name == "greedy") return std::make_unique<GreedyPlayer>();

@@ -77,7 +77,7 @@ struct PlayerOptions {
   int threads = 1;  // worker threads for planning; the same seed and threads give the same shot
 };
 
-// The names makePlayer accepts: "conceder", "random", "greedy" (and the planners that join).
+// The names makePlayer accepts: "conceder", "random", "greedy", "jpool" (agent/planner/).
 std::vector<std::string> playerNames();
 // nullptr for an unknown name. `seed` makes random choices reproducible.
 std::unique_ptr<Player> makePlayer(std::string_view name, std::uint64_t seed = 1);

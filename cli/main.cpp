@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "agent/player.h"
 #include "cli/analyze.h"
 #include "cli/bench.h"
 #include "cli/conform.h"
@@ -151,10 +152,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   match->add_option("--p1", match_o.p1, "Player of agent 1 (breaks game 1)")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   match->add_option("--p2", match_o.p2, "Player of agent 2")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   match->add_option("--db", match_o.db, "SQLite records file (default: a temporary directory)");
   match->add_option("--clock", match_o.clock, "Seconds per player per game (0: no limit)")
@@ -178,15 +179,21 @@ int main(int argc, char** argv) {
       "selfplay", "Games between two players in process (no network), with the server's noise");
   selfplay->add_option("--games", self_o.games, "Games to play")->capture_default_str();
   selfplay->add_option("--p1", self_o.p1, "First player (breaks the odd games)")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   selfplay->add_option("--p2", self_o.p2, "Second player")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   selfplay->add_option("--noise", self_o.noise, "FastFiz Gaussian noise factor (0: none)")
       ->capture_default_str();
   selfplay->add_option("--seed", self_o.seed, "Seed")->capture_default_str();
   selfplay->add_flag("-v,--verbose", self_o.verbose, "A line per game");
+  selfplay->add_flag("--p1-breaks", self_o.p1_breaks_all,
+                     "p1 breaks every game (off-break win tests against the conceder)");
+  selfplay->add_option("--params", self_o.params_file, "Planner parameter JSON for both players");
+  selfplay->add_option("--threads", self_o.threads, "Planning threads per player")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
 
   cli::AnalyzeOptions analyze_o;
   auto* analyze = app.add_subcommand(

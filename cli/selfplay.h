@@ -14,6 +14,9 @@ struct SelfplayOptions {
   double noise = 1.0;  // FastFiz Gaussian factor; 0: no noise
   std::uint64_t seed = 1;
   bool verbose = false;
+  std::string params_file;     // planner parameters (jpool); "" = defaults
+  int threads = 1;             // planning threads per player
+  bool p1_breaks_all = false;  // p1 breaks every game (off-break tests against the conceder)
 };
 
 int runSelfplay(const SelfplayOptions& o);

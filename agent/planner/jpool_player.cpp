@@ -1,0 +1,299 @@
+#include "agent/planner/jpool_player.h"
+
+#include <algorithm>
+#include <bit>
+#include <optional>
+
+#include "agent/break/stored_break.h"
+#include "agent/planner/aiming.h"
+#include "agent/planner/placement.h"
+#include "agent/planner/safety.h"
+#include "agent/planner/selection.h"
+#include "agent/planner/time_budget.h"
+#include "agent/shots/step_tree.h"
+#include "physics/constants.h"
+#include "rules/game.h"
+
+namespace ghostball::agent::planner {
+namespace {
+
+using Time = std::chrono::steady_clock::time_point;
+
+double since(Time t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool expired(Time deadline) {
+  return std::chrono::steady_clock::now() >= deadline;
+}
+
+// Where a decision turn leaves the game: `d` applied to a copy of `state`.
+std::optional<rules::GameState> afterDecision(const rules::GameState& state, rules::Decision d,
+                                              Scratch& scratch) {
+  rules::GameState s = state;
+  const rules::ShotReport r = rules::executeShot(s, decisionShot(d), scratch.sim, scratch.rng);
+  if (r.error != rules::RulesError::kNone || r.result == rules::ShotResult::kBadParams) {
+    return std::nullopt;
+  }
+  return s;
+}
+
+}  // namespace
+
+JPoolPlanner::JPoolPlanner(PlannerParams params, int threads, std::uint64_t seed)
+    : params_(std::move(params)),
+      seed_(seed),
+      pool_(threads),
+      scratch_(static_cast<std::size_t>(pool_.size())) {}
+
+Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noise,
+                        const Clock& clock, std::uint64_t decision_index) {
+  const Time t0 = std::chrono::steady_clock::now();
+  const std::uint64_t seed = taskSeed(seed_, decision_index, 0x6a706f6f6cull);  // "jpool"
+  Plan p;
+  if (rules::isTerminal(state)) {
+    p.shot = concession();
+    p.kind = "concede";
+  } else if (rules::isDecisionAllowed(state)) {
+    p = planDecision(state, noise, clock, seed);
+  } else if (state.turn_type == rules::TurnType::kBreak) {
+    p = planBreak(state);
+  } else {
+    const int own = std::popcount(targetMask(state));
+    p = planShot(state, noise, shotDeadline(clock, own, params_), seed);
+  }
+  p.seconds = since(t0);
+  return p;
+}
+
+Plan JPoolPlanner::planBreak(const rules::GameState& state) {
+  const StoredBreak& b = storedBreak(state.game_type);
+  Plan p;
+  p.kind = "break";
+  p.place_cue = true;
+  p.shot = b.shot;
+  p.shot.ball = physics::kUnknownBall;
+  p.shot.pocket = physics::Pocket::kUnknown;
+  p.shot.decision = rules::Decision::kNoDecision;
+  p.success = b.success;
+  if (!validPlacement(state, {p.shot.cue_x, p.shot.cue_y})) {
+    // The stored spot is taken (a non-standard rack): FastFiz's default break spot.
+    p.shot.cue_x = 0.5 * physics::kTableWidth;
+    p.shot.cue_y = physics::kHeadStringY;
+  }
+  physics::TableState t = state.table;
+  t.setBall(physics::kCueBall, physics::BallState::kStationary, {p.shot.cue_x, p.shot.cue_y});
+  if (auto legal = legalParams(t, p.shot.params, p.shot.params.theta)) p.shot.params = *legal;
+  return p;
+}
+
+Plan JPoolPlanner::planDecision(const rules::GameState& state, const physics::Noise& noise,
+                                const Clock& clock, std::uint64_t seed) {
+  // Play on when the best shot from the position the decision leaves is likely enough to
+  // succeed; otherwise the other option (8-ball: re-rack and break ourselves, since our break is
+  // the stored one; 9-ball push-out: hand it back).
+  rules::Decision other = rules::Decision::kRerack;
+  if (state.turn_type == rules::TurnType::kNineBallPushOut) {
+    other = rules::Decision::kNineBallPushOut;
+  }
+  Plan p;
+  p.kind = "decision";
+  p.shot = decisionShot(other);
+  const std::optional<rules::GameState> on =
+      afterDecision(state, rules::Decision::kKeepShooting, scratch_[0]);
+  if (!on || !rules::isShotRequired(*on)) return p;
+  const int own = std::popcount(targetMask(*on));
+  const Plan shot = planShot(*on, noise, shotDeadline(clock, own, params_), seed);
+  p.success = shot.success;
+  p.value = shot.value;
+  p.samples = shot.samples;
+  p.total_samples = shot.total_samples;
+  if (shot.kind == "pot" && shot.success >= params_.keep_shooting_min) {
+    p.shot = decisionShot(rules::Decision::kKeepShooting);
+  }
+  return p;
+}
+
+Plan JPoolPlanner::fallback(const rules::GameState& state) {
+  // No sampled variant (no time, or nothing aims): a full hit on a legal target at a medium
+  // speed, calling nothing, from the best placement if one is needed.
+  Plan p;
+  p.kind = "fallback";
+  physics::TableState table = state.table;
+  physics::Vec2 cue{0.5 * physics::kTableWidth, physics::kHeadStringY};
+  if (rules::isPositionRequired(state)) {
+    p.place_cue = true;
+    const auto spots = placementSpots(state, targetMask(state), 1, scratch_[0]);
+    if (!spots.empty()) cue = spots.front();
+    table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
+  } else if (const physics::Ball* c = table.find(physics::kCueBall)) {
+    cue = c->pos;
+  }
+  p.shot.cue_x = cue.x;
+  p.shot.cue_y = cue.y;
+  p.shot.ball = physics::kUnknownBall;
+  p.shot.pocket = physics::Pocket::kUnknown;
+  const std::uint32_t targets = targetMask(state);
+  for (const physics::Ball& b : table) {
+    if (b.id == physics::kCueBall || (targets & shots::ballBit(b.id)) == 0) continue;
+    const physics::Vec2 d = b.pos - cue;
+    double phi = physics::radiansToDegrees(std::atan2(d.y, d.x));
+    if (phi < 0.0) phi += 360.0;
+    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, params_.theta_deg)) {
+      p.shot.params = *legal;
+      return p;
+    }
+  }
+  for (double phi = 0.0; phi < 360.0; phi += 15.0) {
+    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, params_.theta_deg)) {
+      p.shot.params = *legal;
+      return p;
+    }
+  }
+  p.shot.params = {0.0, 0.0, 70.0, 90.0, 1.5};
+  return p;
+}
+
+Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise& noise,
+                            Time deadline, std::uint64_t seed) {
+  const PlannerParams& P = params_;
+  const std::uint32_t targets = targetMask(state);
+  const bool placing = rules::isPositionRequired(state);
+
+  // The states to shoot from: the table as it is, or one per ball-in-hand spot.
+  std::vector<rules::GameState> placed;
+  if (placing) {
+    for (const physics::Vec2 spot : placementSpots(state, targets, P.placements, scratch_[0])) {
+      rules::GameState s = state;
+      rules::GameShot probe;
+      probe.cue_x = spot.x;
+      probe.cue_y = spot.y;
+      probe.params = {0.0, 0.0, 5.0, 0.0, 1.0};
+      if (rules::prepareShot(s, probe, rules::Ruleset::kFastFiz, scratch_[0].rng).needs_physics) {
+        placed.push_back(s);
+      }
+    }
+  } else {
+    placed.push_back(state);
+  }
+  if (placed.empty()) return fallback(state);
+  const Evaluator evaluator(P, state);
+
+  // Candidates per placement (a placement's share shrinks so ball in hand costs about as much
+  // as a normal shot).
+  struct AimTask {
+    int placement;
+    int candidate;
+    double a_mm, b_mm, v;
+  };
+  std::vector<std::vector<shots::Shot>> candidates(placed.size());
+  std::vector<AimTask> tasks;
+  const int per_placement =
+      placing ? std::max(2, P.max_candidates / static_cast<int>(placed.size()) + 1)
+              : P.max_candidates;
+  shots::ShotGenerator gen;
+  shots::ShotOptions so;
+  so.depth = P.max_object_balls;
+  so.direct = !P.allow_rails;
+  so.pocketable = targets;
+  so.first_hit = targets;
+  so.min_margin_deg = P.min_margin_deg;
+  int total_candidates = 0;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const auto& all = gen.generate(placed[i].table, so);
+    for (const shots::Shot& s : all) {
+      if (static_cast<int>(candidates[i].size()) >= per_placement) break;
+      candidates[i].push_back(s);
+    }
+    for (std::size_t c = 0; c < candidates[i].size(); ++c) {
+      for (const double a : P.sides) {
+        for (const double b : P.spins) {
+          for (const double v : P.speeds) {
+            tasks.push_back({static_cast<int>(i), static_cast<int>(c),
+                             a * physics::kBallRadius * 1000.0, b * physics::kBallRadius * 1000.0,
+                             v});
+          }
+        }
+      }
+    }
+    total_candidates += static_cast<int>(candidates[i].size());
+  }
+  std::vector<std::optional<Variant>> aimed(tasks.size());
+  std::vector<char> naive_failed(tasks.size(), 0);
+  pool_.run(static_cast<int>(tasks.size()), [&](int t, int worker) {
+    if (expired(deadline)) return;
+    const AimTask& task = tasks[static_cast<std::size_t>(t)];
+    AimInput in;
+    in.placed = &placed[static_cast<std::size_t>(task.placement)];
+    in.placement = task.placement;
+    in.evaluator = &evaluator;
+    in.sigma_phi_deg = noise.sigma.phi;
+    const shots::Shot& c = candidates[static_cast<std::size_t>(task.placement)]
+                                     [static_cast<std::size_t>(task.candidate)];
+    auto v = aimCandidate(in, c, task.candidate, task.a_mm, task.b_mm, task.v,
+                          scratch_[static_cast<std::size_t>(worker)]);
+    naive_failed[static_cast<std::size_t>(t)] = !v || !v->naive_ok;
+    aimed[static_cast<std::size_t>(t)] = std::move(v);
+  });
+
+  Plan p;
+  p.place_cue = placing;
+  p.candidates = total_candidates;
+  std::vector<Variant> variants;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (naive_failed[t]) {
+      ++p.naive_failed;
+      if (aimed[t]) ++p.repaired;
+    }
+    if (aimed[t]) variants.push_back(*aimed[t]);
+  }
+  std::stable_sort(variants.begin(), variants.end(),
+                   [](const Variant& a, const Variant& b) { return a.prior > b.prior; });
+  if (static_cast<int>(variants.size()) > P.max_variants) {
+    variants.resize(static_cast<std::size_t>(P.max_variants));
+  }
+  if (!expired(deadline) && P.safety_variants > 0) {
+    AimInput in;
+    in.placed = &placed.front();
+    in.evaluator = &evaluator;
+    in.sigma_phi_deg = noise.sigma.phi;
+    for (Variant& v : safetyVariants(in, targets, P.safety_variants, scratch_[0])) {
+      variants.push_back(std::move(v));
+    }
+  }
+  if (variants.empty()) {
+    Plan f = fallback(state);
+    f.candidates = p.candidates;
+    f.naive_failed = p.naive_failed;
+    f.repaired = p.repaired;
+    return f;
+  }
+  const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
+                                                  scratch_, seed, deadline);
+  const Variant& best = variants[static_cast<std::size_t>(sel.best)];
+  const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
+  p.shot = best.shot;
+  p.kind = best.safety ? "safety" : "pot";
+  p.value = st.samples > 0 ? st.mean : best.prior;
+  p.success = st.success;
+  p.foul = st.foul;
+  p.samples = st.samples;
+  p.variants = static_cast<int>(variants.size());
+  p.total_samples = sel.total_samples;
+  p.deadline_hit = sel.deadline_hit;
+  return p;
+}
+
+rules::GameShot JPoolPlayer::decide(const rules::GameState& state, const physics::Noise& noise,
+                                    const Clock& budget) {
+  last_ = planner_.plan(state, noise, budget, decisions_++);
+  return last_.shot;
+}
+
+std::unique_ptr<Player> makeJPoolPlayer(std::uint64_t seed, const PlayerOptions& options) {
+  PlannerParams params;
+  if (!options.params_file.empty()) params = loadParams(options.params_file);
+  return std::make_unique<JPoolPlayer>(std::move(params), std::max(1, options.threads), seed);
+}
+
+}  // namespace ghostball::agent::planner

@@ -1,0 +1,142 @@
+#include "agent/planner/params.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace ghostball::agent::planner {
+namespace {
+
+// One table of (key, member) for both directions, so a new tunable is added in one place.
+template <class F>
+void forEachField(PlannerParams& p, F&& f) {
+  f("lambda_a", p.lambda_a);
+  f("lambda_b", p.lambda_b);
+  f("lambda_c", p.lambda_c);
+  f("lambda_d", p.lambda_d);
+  f("lambda_e", p.lambda_e);
+  f("lambda_f", p.lambda_f);
+  f("value_keep_turn", p.value_keep_turn);
+  f("value_win", p.value_win);
+  f("value_loss", p.value_loss);
+  f("value_foul", p.value_foul);
+  f("value_lost_turn", p.value_lost_turn);
+  f("position_saturation_deg", p.position_saturation_deg);
+  f("max_candidates", p.max_candidates);
+  f("max_object_balls", p.max_object_balls);
+  f("allow_rails", p.allow_rails);
+  f("min_margin_deg", p.min_margin_deg);
+  f("repair_span_deg", p.repair_span_deg);
+  f("repair_step_deg", p.repair_step_deg);
+  f("speeds", p.speeds);
+  f("spins", p.spins);
+  f("sides", p.sides);
+  f("theta_deg", p.theta_deg);
+  f("samples_first_round", p.samples_first_round);
+  f("samples_total", p.samples_total);
+  f("max_variants", p.max_variants);
+  f("safety_variants", p.safety_variants);
+  f("placements", p.placements);
+  f("keep_shooting_min", p.keep_shooting_min);
+  f("unlimited_shot_seconds", p.unlimited_shot_seconds);
+  f("reserve_seconds", p.reserve_seconds);
+  f("shots_per_ball", p.shots_per_ball);
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw std::invalid_argument(source + ": " + what);
+}
+
+void read(const nlohmann::json& v, double& out, const std::string& where) {
+  if (!v.is_number()) fail(where, "expected a number");
+  out = v.get<double>();
+}
+void read(const nlohmann::json& v, int& out, const std::string& where) {
+  if (!v.is_number_integer()) fail(where, "expected an integer");
+  out = v.get<int>();
+}
+void read(const nlohmann::json& v, bool& out, const std::string& where) {
+  if (!v.is_boolean()) fail(where, "expected true or false");
+  out = v.get<bool>();
+}
+void read(const nlohmann::json& v, std::vector<double>& out, const std::string& where) {
+  if (!v.is_array() || v.empty()) fail(where, "expected a non-empty array of numbers");
+  out.clear();
+  for (const nlohmann::json& x : v) {
+    if (!x.is_number()) fail(where, "expected a non-empty array of numbers");
+    out.push_back(x.get<double>());
+  }
+}
+
+void validate(const PlannerParams& p, const std::string& source) {
+  const auto need = [&](bool ok, const char* key, const char* rule) {
+    if (!ok) fail(source, std::string("key \"") + key + "\": " + rule);
+  };
+  need(p.max_candidates >= 1, "max_candidates", "must be at least 1");
+  need(p.max_object_balls >= 1 && p.max_object_balls <= 3, "max_object_balls", "must be 1..3");
+  need(p.repair_step_deg > 0.0, "repair_step_deg", "must be positive");
+  need(p.repair_span_deg >= 0.0 && p.repair_span_deg <= 10.0, "repair_span_deg", "must be 0..10");
+  need(p.samples_first_round >= 1, "samples_first_round", "must be at least 1");
+  need(p.samples_total >= p.samples_first_round, "samples_total",
+       "must be at least samples_first_round");
+  need(p.max_variants >= 1, "max_variants", "must be at least 1");
+  need(p.safety_variants >= 0, "safety_variants", "must not be negative");
+  need(p.placements >= 1, "placements", "must be at least 1");
+  need(p.position_saturation_deg > 0.0, "position_saturation_deg", "must be positive");
+  need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
+  need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");
+  need(p.shots_per_ball > 0.0, "shots_per_ball", "must be positive");
+  need(p.theta_deg >= 0.0 && p.theta_deg < 90.0, "theta_deg", "must be in [0, 90)");
+  for (double v : p.speeds) need(v > 0.0 && v <= 10.0, "speeds", "each in (0, 10] m/s");
+  for (double b : p.spins) need(b >= -0.9 && b <= 0.9, "spins", "each in [-0.9, 0.9] radii");
+  for (double a : p.sides) need(a >= -0.9 && a <= 0.9, "sides", "each in [-0.9, 0.9] radii");
+}
+
+}  // namespace
+
+nlohmann::json paramsToJson(const PlannerParams& p) {
+  nlohmann::json j = nlohmann::json::object();
+  PlannerParams copy = p;
+  forEachField(copy, [&](const char* key, const auto& value) { j[key] = value; });
+  return j;
+}
+
+PlannerParams paramsFromJson(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) fail(source, "expected a JSON object of planner parameters");
+  PlannerParams p;
+  std::size_t known = 0;
+  forEachField(p, [&](const char* key, auto& value) {
+    const auto it = j.find(key);
+    if (it == j.end()) return;
+    ++known;
+    read(*it, value, source + ": key \"" + key + "\"");
+  });
+  if (known != j.size()) {
+    PlannerParams probe;
+    for (const auto& [key, value] : j.items()) {
+      bool found = false;
+      forEachField(probe, [&](const char* k, auto&) { found = found || key == k; });
+      if (!found) fail(source, "unknown key \"" + key + "\"");
+    }
+  }
+  validate(p, source);
+  return p;
+}
+
+PlannerParams loadParams(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot open the parameter file");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(path, std::string("not valid JSON: ") + e.what());
+  }
+  return paramsFromJson(j, path);
+}
+
+}  // namespace ghostball::agent::planner

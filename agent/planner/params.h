@@ -1,0 +1,68 @@
+// Every tunable of the jpool planner in one struct (issue 8 items 3–5), loadable from a JSON file
+// so play styles can be compared without rebuilding: `--params FILE` holds any subset of the
+// keys below (the names of the fields); keys left out keep their defaults, unknown keys are an
+// error so a typo cannot silently change nothing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace ghostball::agent::planner {
+
+struct PlannerParams {
+  // --- Rating (thesis §4.3, eq. 4.2–4.3): the weights of the six terms A–F. ---
+  double lambda_a = 16.0;  // A: the shooter's position (easiest next direct shot), in [0, 1]
+  double lambda_b = 2.0;   // B: the opponent's position, inverted, in [0, 1]
+  double lambda_c = 4.0;   // C: sum of the pocketed balls' difficulty
+  double lambda_d = 4.0;   // D: the shooter's balls' average difficulty, inverted
+  double lambda_e = 2.0;   // E: the opponent's balls' average difficulty
+  double lambda_f = 3.0;   // F: difficulty removed from the moved (not pocketed) balls
+  // What a sample's outcome is worth before the terms (ours: the thesis rates a failing sample
+  // 0; these put a turn kept well above a turn lost, and a foul below it).
+  double value_keep_turn = 10.0;
+  double value_win = 100.0;
+  double value_loss = -100.0;
+  double value_foul = -6.0;
+  double value_lost_turn = 0.0;
+  double position_saturation_deg = 3.0;  // A = min(1, next shot's margin / this)
+
+  // --- Aiming (§3.3) ---
+  int max_candidates = 10;       // step-tree shots taken (easiest first)
+  int max_object_balls = 2;      // 1: only direct shots of one object ball; 2: combinations
+  bool allow_rails = true;       // banks and kicks
+  double min_margin_deg = 0.05;  // step-tree shots below this are not aimed
+  double repair_span_deg = 1.2;  // φ scanned each side of the naive aim to find the window
+  double repair_step_deg = 0.1;  // the scan's step
+  std::vector<double> speeds{1.2, 1.8, 2.6, 3.6};  // m/s, V0 variations (inverse-physics hook)
+  std::vector<double> spins{-0.5, 0.0, 0.5};       // b in ball radii (draw < 0 < follow)
+  std::vector<double> sides{0.0};                  // a in ball radii
+  double theta_deg = 5.0;  // lowest cue elevation tried (raised until legal)
+
+  // --- Selection (§4.1–4.2): successive halving over the aimed variants. ---
+  int samples_first_round = 8;  // per variant in the first round
+  int samples_total = 400;      // what the survivor has seen at least, when time allows (thesis)
+  int max_variants = 48;        // aimed variants entering the first round
+  int safety_variants = 12;     // safeties entering the first round
+
+  // --- Special situations (§4.4) ---
+  int placements = 6;               // ball-in-hand spots whose shots enter the selection
+  double keep_shooting_min = 0.55;  // decision turns: keep shooting when the best shot's estimated
+                                    // success reaches this, else re-rack
+
+  // --- Time (item 4) ---
+  double unlimited_shot_seconds = 2.0;  // budget per shot when the game clock is unlimited
+  double reserve_seconds = 1.0;         // never planned into
+  double shots_per_ball = 1.6;          // expected shots per own ball left, for the budget
+
+  bool operator==(const PlannerParams&) const = default;
+};
+
+nlohmann::json paramsToJson(const PlannerParams& p);
+// Throws std::invalid_argument naming `source` and the offending key.
+PlannerParams paramsFromJson(const nlohmann::json& j, const std::string& source = "params");
+// Reads a JSON file; throws std::invalid_argument naming the file (unreadable, not JSON, bad key).
+PlannerParams loadParams(const std::string& path);
+
+}  // namespace ghostball::agent::planner

@@ -1,0 +1,24 @@
+// Ball-in-hand placement (issue 8 item 5, thesis §4.4.2): candidate spots for the cue ball, from
+// which the planner generates and samples shots like any other (so a spot is chosen for the
+// whole outcome, not only for one easy shot). The thesis uses its shape zones here; until
+// agent/position's shape zones exist, the spots are the lines behind each target ball to each
+// pocket (straight and slightly cut, at three distances) ranked by the pixel rating of the
+// easiest direct shot from there (§2.3.1), plus a coarse grid when those lines give nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "agent/planner/rating.h"
+#include "rules/game_state.h"
+
+namespace ghostball::agent::planner {
+
+// On the table, not overlapping a ball, and behind the head string when the turn type says so.
+bool validPlacement(const rules::GameState& state, physics::Vec2 cue);
+
+// Up to `count` valid spots, best first, at least 5 cm apart. Never empty for a table with room.
+std::vector<physics::Vec2> placementSpots(const rules::GameState& state, std::uint32_t targets,
+                                          int count, Scratch& scratch);
+
+}  // namespace ghostball::agent::planner

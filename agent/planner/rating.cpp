@@ -1,0 +1,165 @@
+#include "agent/planner/rating.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/shots/geometry.h"
+#include "physics/constants.h"
+
+namespace ghostball::agent::planner {
+namespace {
+
+using physics::Ball;
+using physics::BallId;
+using physics::kBallRadius;
+using physics::Vec2;
+
+// A pocket window this wide (degrees, seen from the ball) makes a ball easy: difficulty 0 on the
+// window side. About the widest window of a ball a diamond from a corner pocket.
+constexpr double kEasyWindowDeg = 6.0;
+// Balls whose centres are closer than this crowd each other (m): one ball diameter of gap.
+constexpr double kClusterDistance = 4.0 * kBallRadius;
+constexpr double kWindowShare = 0.7;  // the rest of the difficulty is the cluster share
+
+bool inGroup(BallId id, bool solids) {
+  return solids ? (id >= 1 && id <= 7) : (id >= 9 && id <= 15);
+}
+
+}  // namespace
+
+std::uint32_t targetMask(rules::GameType game, const physics::TableState& table, bool open_table,
+                         bool solids) {
+  std::uint32_t mask = 0;
+  if (game == rules::GameType::kNineBall) {
+    for (const Ball& b : table) {
+      if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
+      if (mask == 0 || shots::ballBit(b.id) < mask) mask = shots::ballBit(b.id);
+    }
+    return mask;
+  }
+  bool eight = false;
+  for (const Ball& b : table) {
+    if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
+    if (b.id == physics::kEightBall) {
+      eight = true;
+      continue;
+    }
+    if (open_table || inGroup(b.id, solids)) mask |= shots::ballBit(b.id);
+  }
+  if (mask == 0 && !open_table && eight) mask = shots::ballBit(physics::kEightBall);
+  return mask;
+}
+
+std::uint32_t targetMask(const rules::GameState& s) {
+  return targetMask(s.game_type, s.table, s.open_table, s.solids);
+}
+
+Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before)
+    : params_(params), game_(before.game_type) {
+  const shots::Obstacles obstacles = shots::obstaclesOf(before.table);
+  for (const Ball& b : before.table) {
+    if (b.id >= physics::kMaxBalls) continue;
+    before_pos_[b.id] = b.pos;
+    if (b.id != physics::kCueBall && physics::isInPlay(b.state)) {
+      before_[b.id] = difficulty(before.table, obstacles, b);
+    }
+  }
+}
+
+double Evaluator::difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
+                             const Ball& ball) const {
+  double widest = 0.0;
+  for (const shots::PocketMouth& m : shots::pocketMouths()) {
+    const auto w = shots::pocketWindow(ball.pos, m.pocket, obstacles,
+                                       shots::ballBit(ball.id) | shots::ballBit(physics::kCueBall));
+    if (w) widest = std::max(widest, w->marginDegrees());
+  }
+  int crowd = 0;
+  for (const Ball& o : table) {
+    if (o.id == ball.id || o.id == physics::kCueBall || !physics::isInPlay(o.state)) continue;
+    if (norm(o.pos - ball.pos) < kClusterDistance) ++crowd;
+  }
+  const double window_part = 1.0 - std::min(1.0, widest / kEasyWindowDeg);
+  const double cluster_part = std::min(1.0, crowd / 2.0);
+  return kWindowShare * window_part + (1.0 - kWindowShare) * cluster_part;
+}
+
+double Evaluator::position(const physics::TableState& table, Vec2 cue, std::uint32_t mask,
+                           Scratch& scratch) const {
+  if (mask == 0) return 0.0;
+  position::PixelOptions o;
+  o.pocketable = mask;
+  scratch.rater.reset(table, o);
+  const position::PixelCell c = scratch.rater.rate(cue);
+  return std::clamp(c.margin_deg / params_.position_saturation_deg, 0.0, 1.0);
+}
+
+Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameShot& shot,
+                            const physics::ShotParams& executed, Scratch& scratch) const {
+  Outcome out;
+  physics::TableState post = placed.table;
+  const physics::ShotOutcome sim = scratch.sim.simulate(post, executed);
+  if (!sim.ok()) {
+    out.impossible = true;
+    out.value = params_.value_lost_turn;  // a resubmission: neither gained nor lost, see README
+    return out;
+  }
+  const rules::Verdict v = rules::judgeShot(placed, shot, sim.summary, post);
+  const Ball* cue = post.find(physics::kCueBall);
+  const bool cue_in_play = cue != nullptr && physics::isInPlay(cue->state);
+  if (cue_in_play) out.cue_rest = cue->pos;
+  if (v.game_over) {
+    out.won = v.shooter_wins;
+    out.lost = !v.shooter_wins;
+    out.kept = v.shooter_wins;
+    out.value = v.shooter_wins ? params_.value_win : params_.value_loss;
+    return out;
+  }
+  if (v.foul) {
+    out.foul = true;
+    out.value = params_.value_foul;
+    return out;
+  }
+  const PlannerParams& p = params_;
+  const bool shooter_solids = v.open_table ? placed.solids : v.shooter_solids;
+  const std::uint32_t own = targetMask(game_, post, v.open_table, shooter_solids);
+  const std::uint32_t opp = game_ == rules::GameType::kNineBall
+                                ? own
+                                : targetMask(game_, post, v.open_table, !shooter_solids);
+  const shots::Obstacles obstacles = shots::obstaclesOf(post);
+  // D, E, F over the balls still on the table; C over the pocketed ones.
+  double own_sum = 0.0, opp_sum = 0.0, moved = 0.0, pocketed = 0.0;
+  int own_n = 0, opp_n = 0;
+  for (const Ball& b : post) {
+    if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
+    if (!physics::isInPlay(b.state)) {
+      if (sim.summary.wasPocketed(b.id)) pocketed += before_[b.id];
+      continue;
+    }
+    const double d = difficulty(post, obstacles, b);
+    const bool mine = (own & shots::ballBit(b.id)) != 0;
+    if (mine) {
+      own_sum += d;
+      ++own_n;
+    } else if ((opp & shots::ballBit(b.id)) != 0) {
+      opp_sum += d;
+      ++opp_n;
+    }
+    if (norm(b.pos - before_pos_[b.id]) > 1e-6)
+      moved += mine ? before_[b.id] - d : d - before_[b.id];
+  }
+  const double term_d = own_n ? 1.0 - own_sum / own_n : 1.0;
+  const double term_e = opp_n ? opp_sum / opp_n : 0.0;
+  if (v.switch_sides) {
+    const double opp_position = cue_in_play ? position(post, out.cue_rest, opp, scratch) : 1.0;
+    out.value = p.value_lost_turn + p.lambda_b * (1.0 - opp_position) + p.lambda_e * term_e;
+    return out;
+  }
+  out.kept = true;
+  const double term_a = cue_in_play ? position(post, out.cue_rest, own, scratch) : 0.0;
+  out.value = p.value_keep_turn + p.lambda_a * term_a + p.lambda_c * pocketed +
+              p.lambda_d * term_d + p.lambda_e * term_e + p.lambda_f * moved;
+  return out;
+}
+
+}  // namespace ghostball::agent::planner

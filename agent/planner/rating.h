@@ -1,0 +1,74 @@
+// The value of one simulated outcome (issue 8 item 3, thesis §4.3): the rules' verdict on the
+// shot (a foul, a lost turn or a lost game is rated as such) and, for the turns that go on, the
+// six-term rating A–F of eq. 4.2 with the weights of PlannerParams.
+//
+// Ball difficulty (the thesis's "ball rating", §4.3, higher = problem ball) is ours: the widest
+// free pocket window of the ball (§2.1.1) against a saturation width, blended with how many
+// balls crowd it (a cluster).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "agent/planner/params.h"
+#include "agent/position/pixel_rating.h"
+#include "agent/shots/geometry.h"
+#include "physics/rng.h"
+#include "physics/simulator.h"
+#include "rules/game.h"
+#include "rules/game_state.h"
+
+namespace ghostball::agent::planner {
+
+// Per worker thread: reused for every simulated shot so the sampling loop does not allocate.
+struct Scratch {
+  physics::Simulator sim;
+  position::PixelRater rater;
+  physics::Rng rng{1};
+};
+
+// What happened in one simulated outcome.
+struct Outcome {
+  double value = 0.0;
+  bool kept = false;  // the shooter keeps the turn (or wins)
+  bool foul = false;
+  bool impossible = false;  // the physics refused the (noisy) parameters: resubmitted by servers
+  bool won = false;
+  bool lost = false;
+  physics::Vec2 cue_rest;  // m, where the cue ball stopped (if in play)
+};
+
+// Bit k set: ball k is a legal first hit / call for the player to shoot next, from the group
+// state after a shot (8-ball: its group, any non-8 ball on an open table, the 8 once the group
+// is cleared; 9-ball: the lowest ball).
+std::uint32_t targetMask(rules::GameType game, const physics::TableState& table, bool open_table,
+                         bool solids);
+std::uint32_t targetMask(const rules::GameState& state);
+
+class Evaluator {
+ public:
+  // `before`: the state the decision is made on (its ball difficulties feed term F).
+  Evaluator(const PlannerParams& params, const rules::GameState& before);
+
+  // Simulates `executed` (the shot's parameters, noise already applied) from `placed` (the
+  // state prepareShot left for `shot`) and rates the result from the shooter's side.
+  Outcome simulate(const rules::GameState& placed, const rules::GameShot& shot,
+                   const physics::ShotParams& executed, Scratch& scratch) const;
+
+  // The shooter's position term A for a cue ball at `cue` on `table` with targets `mask`.
+  double position(const physics::TableState& table, physics::Vec2 cue, std::uint32_t mask,
+                  Scratch& scratch) const;
+
+  const PlannerParams& params() const { return params_; }
+
+ private:
+  double difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
+                    const physics::Ball& ball) const;
+
+  const PlannerParams& params_;
+  rules::GameType game_;
+  std::array<double, physics::kMaxBalls> before_{};  // difficulty per ball id before the shot
+  std::array<physics::Vec2, physics::kMaxBalls> before_pos_{};
+};
+
+}  // namespace ghostball::agent::planner

@@ -1,0 +1,63 @@
+#include "agent/planner/safety.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/constants.h"
+
+namespace ghostball::agent::planner {
+namespace {
+
+// Where the cue ball's centre meets the target at contact, as a fraction of 2R off the line of
+// centres: 0 full, ±0.5 half ball, ±0.85 thin.
+constexpr double kOffsets[] = {0.0, 0.5, -0.5, 0.85, -0.85};
+constexpr double kSpeeds[] = {0.9, 1.6, 2.6};  // m/s: soft, medium, firm
+
+}  // namespace
+
+std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, int max,
+                                    Scratch& scratch) {
+  std::vector<Variant> out;
+  if (max <= 0) return out;
+  const physics::Ball* cue = in.placed->table.find(physics::kCueBall);
+  if (cue == nullptr) return out;
+  const PlannerParams& P = in.evaluator->params();
+  for (const physics::Ball& b : in.placed->table) {
+    if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
+    if ((targets & shots::ballBit(b.id)) == 0) continue;
+    const physics::Vec2 d = b.pos - cue->pos;
+    const double dist = norm(d);
+    if (dist < 2.0 * physics::kBallRadius) continue;
+    const double centre = std::atan2(d.y, d.x);
+    for (const double f : kOffsets) {
+      const double s = std::clamp(2.0 * physics::kBallRadius * f / dist, -1.0, 1.0);
+      const double phi = physics::radiansToDegrees(centre + std::asin(s));
+      for (const double v : kSpeeds) {
+        rules::GameShot shot;
+        shot.cue_x = cue->pos.x;
+        shot.cue_y = cue->pos.y;
+        shot.ball = physics::kUnknownBall;
+        shot.pocket = physics::Pocket::kUnknown;
+        double wrapped = std::fmod(phi, 360.0);
+        if (wrapped < 0.0) wrapped += 360.0;
+        const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, wrapped, v}, P.theta_deg);
+        if (!p) continue;
+        shot.params = *p;
+        const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
+        if (o.foul || o.lost || o.impossible) continue;
+        Variant var;
+        var.shot = shot;
+        var.placement = in.placement;
+        var.safety = true;
+        var.prior = o.value;
+        out.push_back(var);
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Variant& a, const Variant& b) { return a.prior > b.prior; });
+  if (static_cast<int>(out.size()) > max) out.resize(static_cast<std::size_t>(max));
+  return out;
+}
+
+}  // namespace ghostball::agent::planner
