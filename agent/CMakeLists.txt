@@ -21,6 +21,7 @@ add_library(ghostball_agent
   planner/placement.cpp
   planner/selection.cpp
   planner/time_budget.cpp
+  planner/break_choice.cpp
   planner/jpool_player.cpp
 )
 target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})

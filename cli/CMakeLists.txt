@@ -1,6 +1,6 @@
 # cli: the `ghostball` tools executable, over a small library the tests use too.
 add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp
-  analyze.cpp)
+  analyze.cpp plan.cpp)
 target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   nlohmann_json::nlohmann_json

@@ -14,6 +14,7 @@
 #include "cli/conform.h"
 #include "cli/json_io.h"
 #include "cli/match.h"
+#include "cli/plan.h"
 #include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
@@ -207,11 +208,28 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.002, 0.1))
       ->capture_default_str();
 
+  cli::PlanOptions plan_o;
+  auto* plan = app.add_subcommand(
+      "plan", "The jpool planner's shot for a GameState, as JSON with its estimated success");
+  plan->add_option("state", plan_o.state, "FastFiz GameState string or file (default: stdin)");
+  plan->add_option("--noise", plan_o.noise, "FastFiz Gaussian noise factor (0: none)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  plan->add_option("--params", plan_o.params_file, "Planner parameter JSON");
+  plan->add_option("--threads", plan_o.threads, "Planning threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  plan->add_option("--seed", plan_o.seed, "Seed of the planner's samples")->capture_default_str();
+  plan->add_option("--seconds", plan_o.seconds, "Thinking budget (0: the state's clock)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*demo) return runDemo(demo_seed);
     if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
+    if (*plan) return cli::runPlan(plan_o, std::cin, std::cout);
     if (*match) return cli::runMatch(match_o);
     if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "agent/local_game.h"
+#include "agent/planner/jpool_player.h"
 #include "agent/player.h"
+#include "rules/game_codec.h"
 
 namespace ghostball::cli {
 namespace {
@@ -22,9 +24,24 @@ class TimedPlayer final : public agent::Player {
     const auto t0 = std::chrono::steady_clock::now();
     rules::GameShot shot = inner_->decide(s, n, c);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (trace) {
+      if (const auto* j = dynamic_cast<const agent::planner::JPoolPlayer*>(inner_.get())) {
+        const agent::planner::Plan& p = j->lastPlan();
+        std::printf(
+            "  %s turn %d: %s ball %d pocket %d, est. success %.3f value %.2f (%d "
+            "samples, %d variants, %ld total), %.3f s\n",
+            name().data(), static_cast<int>(s.turn_type), p.kind.c_str(),
+            static_cast<int>(shot.ball), static_cast<int>(shot.pocket), p.success, p.value,
+            p.samples, p.variants, p.total_samples, p.seconds);
+        if (p.kind == "safety" || p.kind == "fallback") {
+          std::printf("    state: %s\n", rules::formatGameState(s).c_str());
+        }
+      }
+    }
     return shot;
   }
   std::vector<double> seconds;
+  bool trace = false;
 
  protected:
   rules::GameShot breakShot(const rules::GameState&, const physics::Noise&,
@@ -66,6 +83,7 @@ int runSelfplay(const SelfplayOptions& o) {
   }
   auto a = std::make_unique<TimedPlayer>(std::move(pa));
   auto b = std::make_unique<TimedPlayer>(std::move(pb));
+  a->trace = b->trace = o.verbose;
   agent::LocalGameOptions lo;
   lo.noise = o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
   const auto t0 = std::chrono::steady_clock::now();

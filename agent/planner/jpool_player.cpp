@@ -6,6 +6,7 @@
 
 #include "agent/break/stored_break.h"
 #include "agent/planner/aiming.h"
+#include "agent/planner/break_choice.h"
 #include "agent/planner/placement.h"
 #include "agent/planner/safety.h"
 #include "agent/planner/selection.h"
@@ -57,7 +58,7 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
   } else if (rules::isDecisionAllowed(state)) {
     p = planDecision(state, noise, clock, seed);
   } else if (state.turn_type == rules::TurnType::kBreak) {
-    p = planBreak(state);
+    p = planBreak(state, noise, shotDeadline(clock, 7, params_), seed);
   } else {
     const int own = std::popcount(targetMask(state));
     p = planShot(state, noise, shotDeadline(clock, own, params_), seed);
@@ -66,24 +67,38 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
   return p;
 }
 
-Plan JPoolPlanner::planBreak(const rules::GameState& state) {
-  const StoredBreak& b = storedBreak(state.game_type);
+Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise& noise,
+                             Time deadline, std::uint64_t seed) {
+  std::vector<Variant> variants;
+  std::vector<rules::GameState> placed;
+  breakVariants(state, variants, placed, scratch_[0]);
   Plan p;
   p.kind = "break";
   p.place_cue = true;
-  p.shot = b.shot;
-  p.shot.ball = physics::kUnknownBall;
-  p.shot.pocket = physics::Pocket::kUnknown;
-  p.shot.decision = rules::Decision::kNoDecision;
-  p.success = b.success;
-  if (!validPlacement(state, {p.shot.cue_x, p.shot.cue_y})) {
-    // The stored spot is taken (a non-standard rack): FastFiz's default break spot.
+  if (variants.empty()) {
+    // No spot of a known break is free (a non-standard rack): FastFiz's default break.
+    p.shot.params = {0.0, 0.0, 5.0, 270.0, 6.0};
     p.shot.cue_x = 0.5 * physics::kTableWidth;
     p.shot.cue_y = physics::kHeadStringY;
+    p.shot.ball = physics::kUnknownBall;
+    p.shot.pocket = physics::Pocket::kUnknown;
+    physics::TableState t = state.table;
+    t.setBall(physics::kCueBall, physics::BallState::kStationary, {p.shot.cue_x, p.shot.cue_y});
+    if (auto legal = legalParams(t, p.shot.params, p.shot.params.theta)) p.shot.params = *legal;
+    return p;
   }
-  physics::TableState t = state.table;
-  t.setBall(physics::kCueBall, physics::BallState::kStationary, {p.shot.cue_x, p.shot.cue_y});
-  if (auto legal = legalParams(t, p.shot.params, p.shot.params.theta)) p.shot.params = *legal;
+  const Evaluator evaluator(params_, state);
+  const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
+                                                  scratch_, seed, deadline);
+  const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
+  p.shot = variants[static_cast<std::size_t>(sel.best)].shot;
+  p.value = st.mean;
+  p.success = st.success;
+  p.foul = st.foul;
+  p.samples = st.samples;
+  p.variants = static_cast<int>(variants.size());
+  p.total_samples = sel.total_samples;
+  p.deadline_hit = sel.deadline_hit;
   return p;
 }
 

@@ -50,7 +50,8 @@ class JPoolPlanner {
  private:
   Plan planShot(const rules::GameState& state, const physics::Noise& noise,
                 std::chrono::steady_clock::time_point deadline, std::uint64_t seed);
-  Plan planBreak(const rules::GameState& state);
+  Plan planBreak(const rules::GameState& state, const physics::Noise& noise,
+                 std::chrono::steady_clock::time_point deadline, std::uint64_t seed);
   Plan planDecision(const rules::GameState& state, const physics::Noise& noise, const Clock& clock,
                     std::uint64_t seed);
   Plan fallback(const rules::GameState& state);

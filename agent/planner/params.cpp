@@ -23,7 +23,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("value_loss", p.value_loss);
   f("value_foul", p.value_foul);
   f("value_lost_turn", p.value_lost_turn);
-  f("position_saturation_deg", p.position_saturation_deg);
+  f("position_sigma_deg", p.position_sigma_deg);
   f("max_candidates", p.max_candidates);
   f("max_object_balls", p.max_object_balls);
   f("allow_rails", p.allow_rails);
@@ -84,7 +84,7 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.max_variants >= 1, "max_variants", "must be at least 1");
   need(p.safety_variants >= 0, "safety_variants", "must not be negative");
   need(p.placements >= 1, "placements", "must be at least 1");
-  need(p.position_saturation_deg > 0.0, "position_saturation_deg", "must be positive");
+  need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
   need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");
   need(p.shots_per_ball > 0.0, "shots_per_ball", "must be positive");

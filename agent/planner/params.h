@@ -21,12 +21,14 @@ struct PlannerParams {
   double lambda_f = 3.0;   // F: difficulty removed from the moved (not pocketed) balls
   // What a sample's outcome is worth before the terms (ours: the thesis rates a failing sample
   // 0; these put a turn kept well above a turn lost, and a foul below it).
-  double value_keep_turn = 10.0;
+  double value_keep_turn = 30.0;
   double value_win = 100.0;
   double value_loss = -100.0;
   double value_foul = -6.0;
   double value_lost_turn = 0.0;
-  double position_saturation_deg = 3.0;  // A = min(1, next shot's margin / this)
+  // A = erf(m / (√2·σ)) for the next direct shot's margin m: the chance that an aiming error of
+  // deviation σ (degrees) stays inside the margin, a stand-in for the next shot's success.
+  double position_sigma_deg = 0.3;
 
   // --- Aiming (§3.3) ---
   int max_candidates = 10;       // step-tree shots taken (easiest first)

@@ -29,7 +29,9 @@ bool behindLine(const rules::GameState& s) {
 bool validPlacement(const rules::GameState& state, Vec2 cue) {
   constexpr double m = 1e-6;
   const double y_min = behindLine(state) ? physics::kHeadStringY : kBallRadius;
-  if (!(cue.x >= kBallRadius + m && cue.x <= W - kBallRadius - m && cue.y >= y_min + m &&
+  // FastFiz accepts a cue ball on the head string itself (spec §10.2).
+  const double y_low = behindLine(state) ? y_min : y_min + m;
+  if (!(cue.x >= kBallRadius + m && cue.x <= W - kBallRadius - m && cue.y >= y_low &&
         cue.y <= L - kBallRadius - m)) {
     return false;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "agent/shots/geometry.h"
 #include "physics/constants.h"
@@ -91,7 +92,8 @@ double Evaluator::position(const physics::TableState& table, Vec2 cue, std::uint
   o.pocketable = mask;
   scratch.rater.reset(table, o);
   const position::PixelCell c = scratch.rater.rate(cue);
-  return std::clamp(c.margin_deg / params_.position_saturation_deg, 0.0, 1.0);
+  if (c.margin_deg <= 0.0f) return 0.0;
+  return std::erf(c.margin_deg / (std::numbers::sqrt2 * params_.position_sigma_deg));
 }
 
 Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameShot& shot,

@@ -12,6 +12,8 @@ namespace {
 // centres: 0 full, ±0.5 half ball, ±0.85 thin.
 constexpr double kOffsets[] = {0.0, 0.5, -0.5, 0.85, -0.85};
 constexpr double kSpeeds[] = {0.9, 1.6, 2.6};  // m/s: soft, medium, firm
+constexpr double kSweepStepDeg = 2.0;          // the all-round sweep's φ step
+constexpr double kSweepSpeeds[] = {1.5, 3.0};  // m/s: a kick needs more pace
 
 }  // namespace
 
@@ -41,6 +43,30 @@ std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, i
         double wrapped = std::fmod(phi, 360.0);
         if (wrapped < 0.0) wrapped += 360.0;
         const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, wrapped, v}, P.theta_deg);
+        if (!p) continue;
+        shot.params = *p;
+        const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
+        if (o.foul || o.lost || o.impossible) continue;
+        Variant var;
+        var.shot = shot;
+        var.placement = in.placement;
+        var.safety = true;
+        var.prior = o.value;
+        out.push_back(var);
+      }
+    }
+  }
+  // Too few direct contacts (the targets hidden or the cue ball on a cushion): sweep φ all
+  // round, so kicks off the cushions that reach a target first are found by the simulator.
+  if (static_cast<int>(out.size()) < max / 2) {
+    for (double phi = 0.0; phi < 360.0; phi += kSweepStepDeg) {
+      for (const double v : kSweepSpeeds) {
+        rules::GameShot shot;
+        shot.cue_x = cue->pos.x;
+        shot.cue_y = cue->pos.y;
+        shot.ball = physics::kUnknownBall;
+        shot.pocket = physics::Pocket::kUnknown;
+        const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, phi, v}, P.theta_deg);
         if (!p) continue;
         shot.params = *p;
         const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);

@@ -1,0 +1,85 @@
+#include "cli/plan.h"
+
+#include <istream>
+#include <iterator>
+#include <ostream>
+
+#include "cli/analyze.h"
+#include "cli/json_io.h"
+#include "physics/rng.h"
+#include "physics/simulator.h"
+#include "rules/game.h"
+#include "rules/game_codec.h"
+
+namespace ghostball::cli {
+namespace {
+
+const char* resultName(rules::ShotResult r) {
+  switch (r) {
+    case rules::ShotResult::kOk:
+      return "SR_OK";
+    case rules::ShotResult::kOkLostTurn:
+      return "SR_OK_LOST_TURN";
+    case rules::ShotResult::kBadParams:
+      return "SR_BAD_PARAMS";
+    case rules::ShotResult::kShotImpossible:
+      return "SR_SHOT_IMPOSSIBLE";
+    case rules::ShotResult::kTimeout:
+      return "SR_TIMEOUT";
+  }
+  return "?";
+}
+
+}  // namespace
+
+nlohmann::json planToJson(const rules::GameState& state, const agent::planner::Plan& plan,
+                          double noise_factor) {
+  nlohmann::json j;
+  j["state"] = rules::formatGameState(state);
+  j["noise"] = noise_factor;
+  j["kind"] = plan.kind;
+  j["decision"] = static_cast<int>(plan.shot.decision);
+  j["params"] = shotToJson(plan.shot.params);
+  j["cue"] = plan.place_cue ? nlohmann::json{{"x", plan.shot.cue_x}, {"y", plan.shot.cue_y}}
+                            : nlohmann::json(nullptr);
+  j["ball"] = static_cast<int>(plan.shot.ball);
+  j["pocket"] = static_cast<int>(plan.shot.pocket);
+  j["estimate"] = {{"success", plan.success},
+                   {"foul", plan.foul},
+                   {"value", plan.value},
+                   {"samples", plan.samples},
+                   {"variants", plan.variants},
+                   {"candidates", plan.candidates},
+                   {"naive_failed", plan.naive_failed},
+                   {"repaired", plan.repaired},
+                   {"total_samples", plan.total_samples},
+                   {"deadline_hit", plan.deadline_hit},
+                   {"seconds", plan.seconds}};
+  rules::GameState after = state;
+  physics::Simulator sim;
+  physics::Rng rng(kExpectedRngSeed);
+  const rules::ShotReport r = rules::executeShot(after, plan.shot, sim, rng);
+  j["expected"] = {{"result", resultName(r.result)}, {"state", rules::formatGameState(after)}};
+  return j;
+}
+
+int runPlan(const PlanOptions& o, std::istream& in, std::ostream& out) {
+  std::string text = o.state;
+  if (text.empty() || text == "-") {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const rules::GameState state = loadGameState(text);
+  if (rules::isTerminal(state)) throw std::runtime_error("the game state is terminal: no move");
+  agent::planner::PlannerParams params;
+  if (!o.params_file.empty()) params = agent::planner::loadParams(o.params_file);
+  agent::planner::JPoolPlanner planner(params, o.threads, o.seed);
+  const physics::Noise noise =
+      o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
+  agent::Clock clock =
+      o.seconds > 0.0 ? agent::Clock::in(o.seconds) : agent::Clock::fromState(state);
+  const agent::planner::Plan plan = planner.plan(state, noise, clock);
+  out << planToJson(state, plan, o.noise).dump() << "\n";
+  return 0;
+}
+
+}  // namespace ghostball::cli
