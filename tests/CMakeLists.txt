@@ -26,6 +26,7 @@ add_executable(ghostball_tests
   agent_reconnect_test.cpp
   agent_shots_test.cpp
   agent_position_test.cpp
+  agent_planner_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2

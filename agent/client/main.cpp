@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   app.add_option("--seed", seed, "Seed of the player's random choices")->capture_default_str();
+  agent::PlayerOptions player_options;
+  app.add_option("--params", player_options.params_file, "Planner parameter JSON (jpool)");
+  app.add_option("--threads", player_options.threads, "Planning threads (jpool)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   app.add_option("--poll-ms", poll_ms, "get_shot long-poll limit (ms)")->capture_default_str();
   app.add_option("--request-timeout-ms", request_timeout_ms, "Deadline of every request (ms)")
       ->capture_default_str();
@@ -60,7 +65,14 @@ int main(int argc, char** argv) {
   o.connection.keepalive_interval = std::chrono::milliseconds(keepalive_ms);
 
   boost::asio::io_context io;  // the I/O thread is this one; the player has its own worker
-  auto client = agent::AgentClient::create(io.get_executor(), agent::makePlayer(player, seed), o);
+  std::unique_ptr<agent::Player> chosen;
+  try {
+    chosen = agent::makePlayer(player, seed, player_options);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  auto client = agent::AgentClient::create(io.get_executor(), std::move(chosen), o);
   int status = 0;
   client->setEventHandler([](const agent::AgentEvent& e) {
     std::cout << agent::formatEvent(e) << std::endl;  // flushed: a parent reads it live

@@ -1,0 +1,314 @@
+// The jpool planner (agent/planner/, issue 8): reproducible shots, a straight-in pot, the
+// successive-halving selection against an independent estimate, the parameter file, deadlines,
+// ball-in-hand placement and `ghostball plan`'s replayable output.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "agent/planner/aiming.h"
+#include "agent/planner/jpool_player.h"
+#include "agent/planner/params.h"
+#include "agent/planner/selection.h"
+#include "agent/player.h"
+#include "cli/plan.h"
+#include "physics/constants.h"
+#include "physics/preconditions.h"
+#include "physics/rng.h"
+#include "physics/simulator.h"
+#include "rules/game.h"
+#include "rules/game_codec.h"
+
+using namespace ghostball;
+using agent::Clock;
+using agent::planner::JPoolPlanner;
+using agent::planner::Plan;
+using agent::planner::PlannerParams;
+
+namespace {
+
+// Cue ball, ball 1 and the 8; every other ball pocketed. The solids player to shoot.
+rules::GameState fewBalls(physics::Vec2 cue, physics::Vec2 one, physics::Vec2 eight,
+                          rules::TurnType turn = rules::TurnType::kNormal) {
+  rules::GameState s;
+  s.turn_type = turn;
+  s.open_table = false;
+  s.solids = true;
+  s.table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
+  s.table.setBall(1, physics::BallState::kStationary, one);
+  s.table.setBall(physics::kEightBall, physics::BallState::kStationary, eight);
+  for (physics::BallId id = 2; id <= 15; ++id) {
+    if (id == physics::kEightBall) continue;
+    s.table.setBall(id, physics::BallState::kPocketedSE, {physics::kTableWidth, 0.0});
+  }
+  return s;
+}
+
+// Ball 1 a hand's width from the SW corner on the diagonal, the cue ball behind it on the same
+// line: a straight-in shot (cut angle 0).
+rules::GameState straightIn() {
+  return fewBalls({0.5, 0.5}, {0.25, 0.25}, {0.8, 1.6});
+}
+
+// A mid-game position: the racked table after the default break, played without noise.
+rules::GameState afterBreak(std::uint64_t seed) {
+  physics::Rng rng(seed);
+  rules::GameState s = rules::rackedState(rules::GameType::kEightBall, rng);
+  rules::GameShot brk;
+  brk.params = {0.0, 0.0, 5.0, 270.0, 6.0};
+  brk.cue_x = 0.5 * physics::kTableWidth;
+  brk.cue_y = physics::kHeadStringY;
+  physics::Simulator sim;
+  rules::executeShot(s, brk, sim, rng);
+  return s;
+}
+
+PlannerParams fastParams() {
+  PlannerParams p;
+  p.samples_total = 64;
+  p.max_candidates = 6;
+  return p;
+}
+
+rules::ShotReport playNoiseless(rules::GameState& s, const rules::GameShot& shot) {
+  physics::Simulator sim;
+  physics::Rng rng(1);
+  return rules::executeShot(s, shot, sim, rng);
+}
+
+}  // namespace
+
+TEST_CASE("jpool: the same seed gives the same shot, whatever the thread count",
+          "[agent][planner]") {
+  const rules::GameState s = afterBreak(3);
+  REQUIRE(rules::isShotRequired(s));
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  JPoolPlanner one(fastParams(), 1, 42);
+  JPoolPlanner again(fastParams(), 1, 42);
+  JPoolPlanner two(fastParams(), 2, 42);
+  const Plan a = one.plan(s, noise, Clock::unlimited());
+  const Plan b = again.plan(s, noise, Clock::unlimited());
+  const Plan c = two.plan(s, noise, Clock::unlimited());
+  REQUIRE(a.total_samples > 0);
+  CHECK(a.shot.params == b.shot.params);
+  CHECK(a.shot.params == c.shot.params);
+  CHECK(a.shot.ball == c.shot.ball);
+  CHECK(a.shot.pocket == c.shot.pocket);
+  CHECK(a.success == c.success);
+  CHECK(a.total_samples == c.total_samples);
+}
+
+TEST_CASE("jpool: pockets a straight-in shot and its estimate matches independent trials",
+          "[agent][planner]") {
+  const rules::GameState s = straightIn();
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  JPoolPlanner planner(fastParams(), 1, 7);
+  const Plan p = planner.plan(s, noise, Clock::unlimited());
+  REQUIRE(p.kind == "pot");
+  CHECK(p.shot.ball == 1);
+  // Without noise the shot pockets ball 1 and keeps the turn.
+  rules::GameState clean = s;
+  const rules::ShotReport r = playNoiseless(clean, p.shot);
+  CHECK(r.result == rules::ShotResult::kOk);
+  CHECK_FALSE(physics::isInPlay(clean.table.find(1)->state));
+  // Under the server's noise model (our own draws, not the planner's) it succeeds nearly always.
+  physics::Simulator sim;
+  physics::Rng rng(2024);
+  int kept = 0;
+  constexpr int kTrials = 100;
+  for (int i = 0; i < kTrials; ++i) {
+    rules::GameState t = s;
+    rules::GameShot noisy = p.shot;
+    noise.apply(noisy.params, rng);
+    const rules::ShotReport nr = rules::executeShot(t, noisy, sim, rng);
+    if (nr.result == rules::ShotResult::kOk) ++kept;
+  }
+  CHECK(kept >= 90);
+  CHECK(p.success >= 0.9);
+}
+
+TEST_CASE("jpool: successive halving prefers the easy shot to a long thin cut",
+          "[agent][planner]") {
+  // Ball 1 in front of the SW corner; the cue ball straight behind it (easy) or far up the
+  // table at a steep angle (hard). Both are real variants aimed by the planner's aiming step.
+  const physics::Vec2 one{0.25, 0.25};
+  const rules::GameState easy_state = fewBalls({0.5, 0.5}, one, {0.9, 2.0});
+  const PlannerParams params = fastParams();
+  const agent::planner::Evaluator evaluator(params, easy_state);
+  agent::planner::Scratch scratch;
+  agent::shots::Shot easy;
+  easy.ball = 1;
+  easy.pocket = physics::Pocket::kSW;
+  easy.phi_deg = 225.0;
+  // The hard one: cue ball far off to the side (a cut of about 40°); ghost ball 2R behind ball 1
+  // on the line to SW.
+  rules::GameState hard_state = easy_state;
+  hard_state.table.setBall(physics::kCueBall, physics::BallState::kStationary, {1.0, 0.35});
+  const double g = 2.0 * physics::kBallRadius / std::sqrt(2.0);
+  const physics::Vec2 ghost{one.x + g, one.y + g};
+  const physics::Vec2 d = ghost - physics::Vec2{1.0, 0.35};
+  agent::shots::Shot hard = easy;
+  hard.phi_deg = physics::radiansToDegrees(std::atan2(d.y, d.x)) + 360.0;
+  std::vector<rules::GameState> placed = {hard_state, easy_state};
+  agent::planner::AimInput hin{&placed[0], 0, &evaluator, 0.125};
+  agent::planner::AimInput ein{&placed[1], 1, &evaluator, 0.125};
+  const auto hv = agent::planner::aimCandidate(hin, hard, 0, 0.0, 0.0, 2.6, scratch);
+  const auto ev = agent::planner::aimCandidate(ein, easy, 0, 0.0, 0.0, 1.8, scratch);
+  REQUIRE(hv);
+  REQUIRE(ev);
+  // Independent check that the hard variant really is worse: our own noisy trials.
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  const auto rate = [&](const agent::planner::Variant& v, const rules::GameState& from) {
+    physics::Simulator sim;
+    physics::Rng rng(99);
+    int ok = 0;
+    for (int i = 0; i < 200; ++i) {
+      rules::GameState t = from;
+      rules::GameShot noisy = v.shot;
+      noise.apply(noisy.params, rng);
+      if (rules::executeShot(t, noisy, sim, rng).result == rules::ShotResult::kOk) ++ok;
+    }
+    return ok / 200.0;
+  };
+  const double hard_rate = rate(*hv, hard_state);
+  const double easy_rate = rate(*ev, easy_state);
+  INFO("easy " << easy_rate << " hard " << hard_rate);
+  REQUIRE(easy_rate > hard_rate + 0.2);
+  // The hard variant first, so index order cannot pick the easy one.
+  const std::vector<agent::planner::Variant> variants = {*hv, *ev};
+  agent::planner::WorkerPool pool(1);
+  std::vector<agent::planner::Scratch> scratches(1);
+  const agent::planner::Selection sel = agent::planner::selectBySuccessiveHalving(
+      variants, placed, evaluator, noise, pool, scratches, 5, Clock::time_point::max());
+  CHECK(sel.best == 1);
+  CHECK(sel.stats[1].success > sel.stats[0].success);
+  CHECK(std::abs(sel.stats[1].success - easy_rate) < 0.15);
+}
+
+TEST_CASE("jpool: parameters round-trip through JSON and bad files give clear errors",
+          "[agent][planner]") {
+  PlannerParams p;
+  p.lambda_a = 3.5;
+  p.samples_total = 123;
+  p.speeds = {1.0, 2.0};
+  p.allow_rails = false;
+  const PlannerParams back = agent::planner::paramsFromJson(agent::planner::paramsToJson(p));
+  CHECK(back == p);
+  CHECK_FALSE(back == PlannerParams{});
+
+  const std::string path = "planner_params_test.json";
+  {
+    std::ofstream f(path);
+    f << R"({"lambda_a": 8, "samples_total": 200})";
+  }
+  const PlannerParams loaded = agent::planner::loadParams(path);
+  CHECK(loaded.lambda_a == 8.0);
+  CHECK(loaded.samples_total == 200);
+  CHECK(loaded.lambda_b == PlannerParams{}.lambda_b);  // left out: the default
+
+  const auto message = [&](const std::string& text) {
+    {
+      std::ofstream f(path);
+      f << text;
+    }
+    try {
+      agent::planner::loadParams(path);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message(R"({"lamda_a": 8})"), Catch::Contains(path) && Catch::Contains("lamda_a"));
+  CHECK_THAT(message(R"({"samples_total": "many"})"), Catch::Contains("samples_total"));
+  CHECK_THAT(message(R"({"samples_total": 2, "samples_first_round": 8})"),
+             Catch::Contains("samples_total"));
+  CHECK_THAT(message("{not json"), Catch::Contains(path) && Catch::Contains("JSON"));
+  std::remove(path.c_str());
+  CHECK_THROWS_WITH(agent::planner::loadParams("/nonexistent/planner.json"),
+                    Catch::Contains("/nonexistent/planner.json"));
+  agent::PlayerOptions o;
+  o.params_file = "/nonexistent/planner.json";
+  CHECK_THROWS_AS(agent::makePlayer("jpool", 1, o), std::invalid_argument);
+}
+
+TEST_CASE("jpool: a deadline in the past still gives a legal shot", "[agent][planner]") {
+  const rules::GameState s = afterBreak(5);
+  JPoolPlanner planner(PlannerParams{}, 1, 1);
+  Clock past = Clock::in(0.0);
+  const Plan p = planner.plan(s, physics::Noise::fastfiz(1.0), past);
+  CHECK(p.total_samples == 0);  // it did not keep searching past the deadline
+  physics::TableState t = s.table;
+  CHECK(physics::checkShotPreconditions(t, p.shot.params) == 0);
+  rules::GameState after = s;
+  const rules::ShotReport r = playNoiseless(after, p.shot);
+  CHECK(r.result != rules::ShotResult::kBadParams);
+  CHECK(r.result != rules::ShotResult::kShotImpossible);
+}
+
+TEST_CASE("jpool: ball-in-hand and behind-the-line placements are legal", "[agent][planner]") {
+  for (const rules::TurnType turn : {rules::TurnType::kBallInHand, rules::TurnType::kBehindLine}) {
+    // The cue ball's old spot overlaps ball 1, so keeping it would be an overlap.
+    const rules::GameState s = fewBalls({0.4, 0.9}, {0.4, 0.9}, {0.8, 1.2}, turn);
+    JPoolPlanner planner(fastParams(), 1, 3);
+    const Plan p = planner.plan(s, physics::Noise::fastfiz(1.0), Clock::unlimited());
+    REQUIRE(p.place_cue);
+    const physics::Vec2 cue{p.shot.cue_x, p.shot.cue_y};
+    physics::TableState t = s.table;
+    t.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
+    CHECK(physics::checkBallPlacement(t) == 0);
+    CHECK(cue.x > physics::kBallRadius);
+    CHECK(cue.x < physics::kTableWidth - physics::kBallRadius);
+    if (turn == rules::TurnType::kBehindLine) CHECK(cue.y >= physics::kHeadStringY);
+    CHECK(physics::checkShotPreconditions(t, p.shot.params) == 0);
+    rules::GameState after = s;
+    const rules::ShotReport r = playNoiseless(after, p.shot);
+    CHECK(r.result != rules::ShotResult::kBadParams);
+    CHECK(r.result != rules::ShotResult::kShotImpossible);
+  }
+}
+
+TEST_CASE("ghostball plan: JSON whose shot replays to the expected state",
+          "[agent][planner][cli]") {
+  const rules::GameState s = straightIn();
+  cli::PlanOptions o;
+  o.state = rules::formatGameState(s);
+  o.noise = 0.5;
+  std::istringstream in;
+  std::ostringstream out;
+  REQUIRE(cli::runPlan(o, in, out) == 0);
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  // The shot as the JSON gives it, replayed through the rules without noise.
+  rules::GameShot shot;
+  shot.params = {j["params"]["a"].get<double>(), j["params"]["b"].get<double>(),
+                 j["params"]["theta"].get<double>(), j["params"]["phi"].get<double>(),
+                 j["params"]["v"].get<double>()};
+  CHECK(j["cue"].is_null());
+  shot.ball = static_cast<physics::BallId>(j["ball"].get<int>());
+  shot.pocket = static_cast<physics::Pocket>(j["pocket"].get<int>());
+  shot.decision = static_cast<rules::Decision>(j["decision"].get<int>());
+  auto parsed = rules::parseGameState(j["state"].get<std::string>());
+  REQUIRE(parsed);
+  rules::GameState replay = parsed.value();
+  physics::Simulator sim;
+  physics::Rng rng(cli::kExpectedRngSeed);
+  const rules::ShotReport r = rules::executeShot(replay, shot, sim, rng);
+  CHECK(rules::formatGameState(replay) == j["expected"]["state"].get<std::string>());
+  CHECK(j["expected"]["result"] == "SR_OK");
+  CHECK(r.result == rules::ShotResult::kOk);
+  CHECK(j["estimate"]["success"].get<double>() > 0.9);
+  CHECK(j["kind"] == "pot");
+
+  // Bad input is an error naming the problem, not a crash.
+  o.state = "1 0 garbage";
+  CHECK_THROWS_AS(cli::runPlan(o, in, out), std::runtime_error);
+}
+
+TEST_CASE("jpool: registered as a player", "[agent][planner]") {
+  const std::vector<std::string> names = agent::playerNames();
+  CHECK(std::find(names.begin(), names.end(), "jpool") != names.end());
+  auto p = agent::makePlayer("jpool", 1, agent::PlayerOptions{});
+  REQUIRE(p);
+  CHECK(p->name() == "jpool");
+}
