@@ -24,6 +24,10 @@ class TimedPlayer final : public agent::Player {
     const auto t0 = std::chrono::steady_clock::now();
     rules::GameShot shot = inner_->decide(s, n, c);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (const auto* j = dynamic_cast<const agent::planner::JPoolPlayer*>(inner_.get())) {
+      naive_failed += j->lastPlan().naive_failed;
+      repaired += j->lastPlan().repaired;
+    }
     if (trace) {
       if (const auto* j = dynamic_cast<const agent::planner::JPoolPlayer*>(inner_.get())) {
         const agent::planner::Plan& p = j->lastPlan();
@@ -42,6 +46,8 @@ class TimedPlayer final : public agent::Player {
   }
   std::vector<double> seconds;
   bool trace = false;
+  long naive_failed = 0;  // jpool: aimed variants whose geometric φ did not pot
+  long repaired = 0;      // of those, repaired by the φ scan
 
  protected:
   rules::GameShot breakShot(const rules::GameState&, const physics::Noise&,
@@ -123,6 +129,12 @@ int runSelfplay(const SelfplayOptions& o) {
     const double worst = t.empty() ? 0.0 : *std::max_element(t.begin(), t.end());
     std::printf("%s decisions %zu, median %.3f s, max %.3f s\n", names[k].c_str(), t.size(),
                 median(t), worst);
+    const TimedPlayer& tp = k == 0 ? *a : *b;
+    if (tp.naive_failed > 0) {
+      std::printf("%s aiming: %ld naive shots failed, %ld repaired (%.1f%%)\n", names[k].c_str(),
+                  tp.naive_failed, tp.repaired,
+                  100.0 * static_cast<double>(tp.repaired) / static_cast<double>(tp.naive_failed));
+    }
   }
   std::printf("draws %d; %s win rate %.1f%%; noise factor %g; %.1f s\n", m.draws, o.p1.c_str(),
               m.games ? 100.0 * m.wins[0] / m.games : 0.0, o.noise, secs);

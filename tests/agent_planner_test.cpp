@@ -312,3 +312,25 @@ TEST_CASE("jpool: registered as a player", "[agent][planner]") {
   REQUIRE(p);
   CHECK(p->name() == "jpool");
 }
+
+TEST_CASE("jpool: a decision turn is chosen by evaluating the shot it leaves", "[agent][planner]") {
+  // The 8 was pocketed on the break and re-spotted; the breaker may play on or re-rack.
+  rules::GameState s = straightIn();
+  s.turn_type = rules::TurnType::kEightBallPocketedOnBreak;
+  s.open_table = true;
+  PlannerParams params = fastParams();
+  JPoolPlanner keen(params, 1, 2);
+  const Plan on = keen.plan(s, physics::Noise::fastfiz(1.0), Clock::unlimited());
+  CHECK(on.kind == "decision");
+  CHECK(on.success > 0.9);  // the straight-in shot it would play
+  CHECK(on.shot.decision == rules::Decision::kKeepShooting);
+  // The same estimate against a bar it cannot reach: re-rack.
+  params.keep_shooting_min = 1.01;
+  JPoolPlanner strict(params, 1, 2);
+  const Plan off = strict.plan(s, physics::Noise::fastfiz(1.0), Clock::unlimited());
+  CHECK(off.shot.decision == rules::Decision::kRerack);
+  for (const Plan& p : {on, off}) {
+    rules::GameState t = s;
+    CHECK(playNoiseless(t, p.shot).result == rules::ShotResult::kOk);
+  }
+}
