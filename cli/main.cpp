@@ -216,6 +216,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   plan->add_option("--params", plan_o.params_file, "Planner parameter JSON");
+  plan->add_flag("--dump-params", plan_o.dump_params,
+                 "Print the parameters in force as JSON (a template for --params) and exit");
   plan->add_option("--threads", plan_o.threads, "Planning threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

@@ -64,6 +64,12 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
 }
 
 int runPlan(const PlanOptions& o, std::istream& in, std::ostream& out) {
+  if (o.dump_params) {
+    agent::planner::PlannerParams params;
+    if (!o.params_file.empty()) params = agent::planner::loadParams(o.params_file);
+    out << agent::planner::paramsToJson(params).dump(2) << "\n";
+    return 0;
+  }
   std::string text = o.state;
   if (text.empty() || text == "-") {
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -21,7 +21,8 @@ struct PlanOptions {
   std::string params_file;  // planner parameters; "" = defaults
   int threads = 1;
   std::uint64_t seed = 1;
-  double seconds = 0.0;  // thinking budget; 0: from the state's clock (params when unlimited)
+  double seconds = 0.0;      // thinking budget; 0: from the state's clock (params when unlimited)
+  bool dump_params = false;  // print the parameters in force (defaults or --params) instead
 };
 
 // The JSON answer. Fields: state (input, re-encoded), noise, kind, decision, params
