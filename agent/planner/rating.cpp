@@ -103,7 +103,9 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   const physics::ShotOutcome sim = scratch.sim.simulate(post, executed);
   if (!sim.ok()) {
     out.impossible = true;
-    out.value = params_.value_lost_turn;  // a resubmission: neither gained nor lost, see README
+    // Servers resubmit an impossible shot with fresh noise; rating it as a lost turn is a
+    // pessimistic stand-in that steers away from parameters noise often makes illegal.
+    out.value = params_.value_lost_turn;
     return out;
   }
   const rules::Verdict v = rules::judgeShot(placed, shot, sim.summary, post);
