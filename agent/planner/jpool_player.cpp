@@ -267,6 +267,15 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   if (static_cast<int>(variants.size()) > P.max_variants) {
     variants.resize(static_cast<std::size_t>(P.max_variants));
   }
+  if (!expired(deadline) && static_cast<int>(variants.size()) < P.sweep_below) {
+    AimInput in;
+    in.placed = &placed.front();
+    in.evaluator = &evaluator;
+    in.sigma_phi_deg = noise.sigma.phi;
+    for (Variant& v : sweepPots(in, targets, P.sweep_variants, scratch_[0])) {
+      variants.push_back(std::move(v));
+    }
+  }
   if (!expired(deadline) && P.safety_variants > 0) {
     AimInput in;
     in.placed = &placed.front();

@@ -38,6 +38,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("samples_total", p.samples_total);
   f("max_variants", p.max_variants);
   f("safety_variants", p.safety_variants);
+  f("sweep_below", p.sweep_below);
+  f("sweep_variants", p.sweep_variants);
   f("placements", p.placements);
   f("keep_shooting_min", p.keep_shooting_min);
   f("unlimited_shot_seconds", p.unlimited_shot_seconds);
@@ -83,6 +85,8 @@ void validate(const PlannerParams& p, const std::string& source) {
        "must be at least samples_first_round");
   need(p.max_variants >= 1, "max_variants", "must be at least 1");
   need(p.safety_variants >= 0, "safety_variants", "must not be negative");
+  need(p.sweep_below >= 0, "sweep_below", "must not be negative");
+  need(p.sweep_variants >= 0, "sweep_variants", "must not be negative");
   need(p.placements >= 1, "placements", "must be at least 1");
   need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");

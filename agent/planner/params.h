@@ -47,6 +47,8 @@ struct PlannerParams {
   int samples_total = 400;      // what the survivor has seen at least, when time allows (thesis)
   int max_variants = 48;        // aimed variants entering the first round
   int safety_variants = 12;     // safeties entering the first round
+  int sweep_below = 4;          // fewer aimed pots than this: also sweep φ for pots (safety.h)
+  int sweep_variants = 8;       // sweep pots entering the first round
 
   // --- Special situations (§4.4) ---
   int placements = 6;               // ball-in-hand spots whose shots enter the selection

@@ -109,6 +109,13 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
     return out;
   }
   const rules::Verdict v = rules::judgeShot(placed, shot, sim.summary, post);
+  for (int i = 0; i < sim.summary.num_pocketed; ++i) {
+    const physics::PocketedBall& pb = sim.summary.pocketed[static_cast<std::size_t>(i)];
+    if (pb.ball == physics::kCueBall) continue;
+    out.first_pocketed = pb.ball;
+    out.first_pocket = pb.pocket;
+    break;
+  }
   const Ball* cue = post.find(physics::kCueBall);
   const bool cue_in_play = cue != nullptr && physics::isInPlay(cue->state);
   if (cue_in_play) out.cue_rest = cue->pos;

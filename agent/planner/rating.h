@@ -36,6 +36,9 @@ struct Outcome {
   bool won = false;
   bool lost = false;
   physics::Vec2 cue_rest;  // m, where the cue ball stopped (if in play)
+  // The first object ball that dropped and where (the sweep turns these into called pots).
+  physics::BallId first_pocketed = physics::kUnknownBall;
+  physics::Pocket first_pocket = physics::Pocket::kUnknown;
 };
 
 // Bit k set: ball k is a legal first hit / call for the player to shoot next, from the group

@@ -14,6 +14,7 @@ constexpr double kOffsets[] = {0.0, 0.5, -0.5, 0.85, -0.85};
 constexpr double kSpeeds[] = {0.9, 1.6, 2.6};  // m/s: soft, medium, firm
 constexpr double kSweepStepDeg = 2.0;          // the all-round sweep's φ step
 constexpr double kSweepSpeeds[] = {1.5, 3.0};  // m/s: a kick needs more pace
+constexpr double kPotSweepStepDeg = 0.5;       // finer: a pot's window is narrower
 
 }  // namespace
 
@@ -78,6 +79,37 @@ std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, i
         var.prior = o.value;
         out.push_back(var);
       }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Variant& a, const Variant& b) { return a.prior > b.prior; });
+  if (static_cast<int>(out.size()) > max) out.resize(static_cast<std::size_t>(max));
+  return out;
+}
+
+std::vector<Variant> sweepPots(const AimInput& in, std::uint32_t targets, int max,
+                               Scratch& scratch) {
+  std::vector<Variant> out;
+  const physics::Ball* cue = in.placed->table.find(physics::kCueBall);
+  if (cue == nullptr || max <= 0) return out;
+  const PlannerParams& P = in.evaluator->params();
+  for (double phi = 0.0; phi < 360.0; phi += kPotSweepStepDeg) {
+    for (const double v : kSweepSpeeds) {
+      rules::GameShot shot;
+      shot.cue_x = cue->pos.x;
+      shot.cue_y = cue->pos.y;
+      shot.ball = physics::kUnknownBall;
+      shot.pocket = physics::Pocket::kUnknown;
+      const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, phi, v}, P.theta_deg);
+      if (!p) continue;
+      const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
+      if (o.foul || o.lost || o.impossible || o.first_pocketed == physics::kUnknownBall) continue;
+      if ((targets & shots::ballBit(o.first_pocketed)) == 0) continue;
+      shots::Shot c;
+      c.ball = o.first_pocketed;
+      c.pocket = o.first_pocket;
+      c.phi_deg = phi;
+      if (auto var = aimCandidate(in, c, -1, 0.0, 0.0, v, scratch)) out.push_back(*var);
     }
   }
   std::stable_sort(out.begin(), out.end(),

@@ -16,4 +16,10 @@ namespace ghostball::agent::planner {
 std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, int max,
                                     Scratch& scratch);
 
+// Pots the step trees do not know (multi-cushion banks and kicks, caroms): an all-round φ
+// sweep without a call; every sweep shot that drops a legal ball becomes a candidate calling
+// that ball and pocket, aimed like any candidate (aiming.h). At most `max`, best prior first.
+std::vector<Variant> sweepPots(const AimInput& in, std::uint32_t targets, int max,
+                               Scratch& scratch);
+
 }  // namespace ghostball::agent::planner
