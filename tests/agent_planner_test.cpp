@@ -13,6 +13,7 @@
 #include "agent/planner/params.h"
 #include "agent/planner/selection.h"
 #include "agent/player.h"
+#include "agent/shots/step_tree.h"
 #include "cli/plan.h"
 #include "physics/constants.h"
 #include "physics/preconditions.h"
@@ -333,4 +334,38 @@ TEST_CASE("jpool: a decision turn is chosen by evaluating the shot it leaves", "
     rules::GameState t = s;
     CHECK(playNoiseless(t, p.shot).result == rules::ShotResult::kOk);
   }
+}
+
+TEST_CASE("jpool: the φ sweep finds a pot where the step trees have none", "[agent][planner]") {
+  // From a game at no noise: the 8 is the shooter's last ball, inside the stripes' cluster; no
+  // step-tree shot reaches it (checked below), yet a cushion-first shot drops it.
+  const auto parsed = rules::parseGameState(
+      "1 0 0 0 1 16 0.028575 1 0 0.99017569636061530947 0.99639527743251854464 0.02857499999999"
+      "9999706 10 1 1.0511356655441383978 0.041492411474658395798 0.028574999999999999706 6 2 0"
+      ".028575000000000017053 1.0958043422167391689 0.028574999999999999706 9 3 1.0874250000000"
+      "00086 1.1375233110659963565 0.028574999999999999706 7 4 0.035869020831693118612 2.165512"
+      "2749011730399 0.028574999999999999706 7 5 0.044149214619591647946 2.1737924686890717219 "
+      "0.028574999999999999706 8 6 1.0757700386441837459 2.1698732154252957649 0.02857499999999"
+      "9999706 6 7 0.02857499999999997542 1.1130211140214743004 0.028574999999999999706 1 8 0.5"
+      "742139242836655777 0.38305286408106298257 0.028574999999999999706 1 9 0.5195066970455006"
+      "7607 0.30524825395762561486 0.028574999999999999706 1 10 0.63140821485035092397 0.290205"
+      "32108160462803 0.028574999999999999706 1 11 0.62686559896375781964 0.2273513714311680700"
+      "1 0.028574999999999999706 1 12 0.49367800036169595668 0.35630856839597552232 0.028574999"
+      "999999999706 1 13 0.55797373853866383264 0.24778245939491619354 0.028574999999999999706 "
+      "1 14 1.0651470622007934708 0.11037560480391611639 0.028574999999999999706 1 15 1.0737879"
+      "820563809297 0.22143103856275833663  0 1");
+  REQUIRE(parsed);
+  const rules::GameState s = parsed.value();
+  agent::shots::ShotGenerator gen;
+  agent::shots::ShotOptions so;
+  so.pocketable = so.first_hit = agent::shots::ballBit(physics::kEightBall);
+  REQUIRE(gen.generate(s.table, so).empty());
+  JPoolPlanner planner(fastParams(), 1, 4);
+  const Plan p = planner.plan(s, physics::Noise::none(), Clock::unlimited());
+  CHECK(p.kind == "pot");
+  CHECK(p.shot.ball == physics::kEightBall);
+  rules::GameState after = s;
+  playNoiseless(after, p.shot);
+  CHECK(after.turn_type == rules::TurnType::kWin);
+  CHECK(after.cur_player_started == s.cur_player_started);  // the shooter is the winner
 }
