@@ -92,14 +92,10 @@ physics::ShotSummary summaryFromFixture(const json& events) {
 
 const char* errorMessage(RulesError e) {
   switch (e) {
-    case RulesError::kNone:
-      return "";
-    case RulesError::kNoCase:
-      return "No case in preProcess of EightBallState";
-    case RulesError::kSpotOutOfBounds:
-      return "Could not spot ball, ball out of bounds";
-    case RulesError::kCouldNotSpot:
-      return "Could not spot ball";
+    case RulesError::kNone: return "";
+    case RulesError::kNoCase: return "No case in preProcess of EightBallState";
+    case RulesError::kSpotOutOfBounds: return "Could not spot ball, ball out of bounds";
+    case RulesError::kCouldNotSpot: return "Could not spot ball";
   }
   return "";
 }
@@ -178,9 +174,8 @@ std::string compare(const json& c, const Got& got, double sens) {
     const physics::Ball& g = s.table.balls[k];
     if (w.id != g.id) return "ball order differs at index " + std::to_string(k);
     if (w.state != g.state) {
-      return "ball " + std::to_string(w.id) + " is " +
-             std::string(physics::ballStateName(g.state)) + ", want " +
-             std::string(physics::ballStateName(w.state));
+      return "ball " + std::to_string(w.id) + " is " + std::string(physics::ballStateName(g.state)) +
+             ", want " + std::string(physics::ballStateName(w.state));
     }
     const double d = std::hypot(w.pos.x - g.pos.x, w.pos.y - g.pos.y);
     if (!(d <= tol)) {
@@ -229,8 +224,7 @@ ConformReport conformRules(const json& fixture) {
     // (a) rules only.
     Got only;
     only.state = before;
-    const rules::ShotReport pr =
-        rules::prepareShot(only.state, shot, rules::Ruleset::kFastFiz, rng);
+    const rules::ShotReport pr = rules::prepareShot(only.state, shot, rules::Ruleset::kFastFiz, rng);
     only.result = pr.result;
     only.error = pr.error;
     if (pr.needs_physics) {
@@ -241,9 +235,8 @@ ConformReport conformRules(const json& fixture) {
         only.result = ShotResult::kShotImpossible;
       } else {
         auto table = physics::parseTableState(table_after.get<std::string>());
-        if (!table)
-          throw std::runtime_error(id +
-                                   ": physics_table_after: " + physics::describe(table.error()));
+        if (!table) throw std::runtime_error(id + ": physics_table_after: " +
+                                             physics::describe(table.error()));
         physics::ShotSummary sum = summaryFromFixture(c.at("events"));
         if (only.state.turn_type == rules::TurnType::kBehindLine) {
           physics::TableState copy = only.state.table;
@@ -264,10 +257,8 @@ ConformReport conformRules(const json& fixture) {
     const bool ok = why_only.empty() && why_full.empty();
     cat.full.add(ok);
     report.matched += ok ? 1 : 0;
-    if (!why_only.empty())
-      report.mismatches.push_back(id + " [" + category + "] rules-only: " + why_only);
-    if (!why_full.empty())
-      report.mismatches.push_back(id + " [" + category + "] full: " + why_full);
+    if (!why_only.empty()) report.mismatches.push_back(id + " [" + category + "] rules-only: " + why_only);
+    if (!why_full.empty()) report.mismatches.push_back(id + " [" + category + "] full: " + why_full);
   }
   return report;
 }
