@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "agent/player.h"
 #include "cli/analyze.h"
 #include "cli/bench.h"
 #include "cli/conform.h"
@@ -15,6 +16,7 @@
 #include "cli/json_io.h"
 #include "cli/match.h"
 #include "cli/render.h"
+#include "cli/plan.h"
 #include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
@@ -153,10 +155,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   match->add_option("--p1", match_o.p1, "Player of agent 1 (breaks game 1)")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   match->add_option("--p2", match_o.p2, "Player of agent 2")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   match->add_option("--db", match_o.db, "SQLite records file (default: a temporary directory)");
   match->add_option("--clock", match_o.clock, "Seconds per player per game (0: no limit)")
@@ -182,15 +184,21 @@ int main(int argc, char** argv) {
       "selfplay", "Games between two players in process (no network), with the server's noise");
   selfplay->add_option("--games", self_o.games, "Games to play")->capture_default_str();
   selfplay->add_option("--p1", self_o.p1, "First player (breaks the odd games)")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   selfplay->add_option("--p2", self_o.p2, "Second player")
-      ->check(CLI::IsMember({"greedy", "random", "conceder"}))
+      ->check(CLI::IsMember(agent::playerNames()))
       ->capture_default_str();
   selfplay->add_option("--noise", self_o.noise, "FastFiz Gaussian noise factor (0: none)")
       ->capture_default_str();
   selfplay->add_option("--seed", self_o.seed, "Seed")->capture_default_str();
   selfplay->add_flag("-v,--verbose", self_o.verbose, "A line per game");
+  selfplay->add_flag("--p1-breaks", self_o.p1_breaks_all,
+                     "p1 breaks every game (off-break win tests against the conceder)");
+  selfplay->add_option("--params", self_o.params_file, "Planner parameter JSON for both players");
+  selfplay->add_option("--threads", self_o.threads, "Planning threads per player")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
 
   cli::AnalyzeOptions analyze_o;
   auto* analyze = app.add_subcommand(
@@ -217,6 +225,24 @@ int main(int argc, char** argv) {
   cli::RenderOptions render_o;
   auto* render = cli::addRenderCommand(app, render_o);
 
+  cli::PlanOptions plan_o;
+  auto* plan = app.add_subcommand(
+      "plan", "The jpool planner's shot for a GameState, as JSON with its estimated success");
+  plan->add_option("state", plan_o.state, "FastFiz GameState string or file (default: stdin)");
+  plan->add_option("--noise", plan_o.noise, "FastFiz Gaussian noise factor (0: none)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  plan->add_option("--params", plan_o.params_file, "Planner parameter JSON");
+  plan->add_flag("--dump-params", plan_o.dump_params,
+                 "Print the parameters in force as JSON (a template for --params) and exit");
+  plan->add_option("--threads", plan_o.threads, "Planning threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  plan->add_option("--seed", plan_o.seed, "Seed of the planner's samples")->capture_default_str();
+  plan->add_option("--seconds", plan_o.seconds, "Thinking budget (0: the state's clock)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -224,6 +250,7 @@ int main(int argc, char** argv) {
     if (*demo) return runDemo(demo_seed);
     if (*analyze) return cli::runAnalyze(analyze_o, std::cout);
     if (*render) return cli::runRender(render_o, std::cout, std::cerr);
+    if (*plan) return cli::runPlan(plan_o, std::cin, std::cout);
     if (*match) return cli::runMatch(match_o);
     if (*selfplay) return cli::runSelfplay(self_o);
     if (*sim) return runSim(sim_input, !sim_no_events);
