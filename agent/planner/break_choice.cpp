@@ -26,7 +26,16 @@ constexpr BreakRow kThesisBreaks[] = {
 void breakVariants(const rules::GameState& state, std::vector<Variant>& variants,
                    std::vector<rules::GameState>& placed, Scratch& scratch) {
   std::vector<rules::GameShot> shots;
-  shots.push_back(storedBreak(state.game_type).shot);
+  // The breaks the offline search stored for each noise level all compete: the samples, drawn
+  // at this game's noise, decide between them.
+  for (double noise_scale : {1.0, 0.5, 0.0}) {
+    const rules::GameShot& stored = storedBreak(state.game_type, noise_scale).shot;
+    bool seen = false;
+    for (const rules::GameShot& s : shots)
+      seen =
+          seen || (s.params == stored.params && s.cue_x == stored.cue_x && s.cue_y == stored.cue_y);
+    if (!seen) shots.push_back(stored);
+  }
   if (state.game_type == rules::GameType::kEightBall) {
     for (const BreakRow& r : kThesisBreaks) {
       rules::GameShot s;
