@@ -12,6 +12,7 @@
 #include <new>
 #include <vector>
 
+#include "agent/position/pixel_rating.h"
 #include "physics/rack.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
@@ -231,4 +232,34 @@ TEST_CASE("the allocation counter sees the event log's allocations", "[allocatio
 #else
   (void)malloc_calls;
 #endif
+}
+
+// The planner rates every Monte-Carlo sample's resting position with a PixelRater reset on the
+// post-shot table (agent/planner/rating.cpp): that path must not allocate once warm either.
+TEST_CASE("PixelRater::reset and rate allocate nothing after one warm-up call", "[allocation]") {
+  const std::vector<Job> jobs = makeJobs();
+  Simulator sim;
+  std::vector<TableState> after;
+  for (const Job& job : jobs) {
+    TableState copy = job.table;
+    REQUIRE(sim.simulate(copy, job.shot).ok());
+    after.push_back(copy);
+  }
+  ghostball::agent::position::PixelOptions options;
+  ghostball::agent::position::PixelRater rater;
+  rater.reset(after.front(), options);  // warm-up: the way list reaches its capacity
+  for (const TableState& t : after) rater.reset(t, options);
+  int with_shot = 0;
+  const long new_before = g_new_calls.load();
+  for (int round = 0; round < 3; ++round) {
+    for (const TableState& t : after) {
+      rater.reset(t, options);
+      for (double x = 0.1; x < 1.0; x += 0.2)
+        for (double y = 0.2; y < 2.0; y += 0.3)
+          with_shot += rater.rate({x, y}).margin_deg > 0.0f ? 1 : 0;
+    }
+  }
+  const long new_calls = g_new_calls.load() - new_before;
+  CHECK(with_shot > 100);  // the ratings really ran
+  CHECK(new_calls == 0);
 }

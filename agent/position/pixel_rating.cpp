@@ -75,8 +75,13 @@ void PixelRater::reset(const physics::TableState& table, const PixelOptions& opt
       ways_.push_back(way);
     }
   }
-  std::stable_sort(ways_.begin(), ways_.end(),
-                   [](const Way& a, const Way& b) { return a.window.width > b.window.width; });
+  // std::sort with a full tie-break rather than std::stable_sort, which allocates a buffer on
+  // every call: reset() runs once per Monte-Carlo sample in the planner.
+  std::sort(ways_.begin(), ways_.end(), [](const Way& a, const Way& b) {
+    if (a.window.width != b.window.width) return a.window.width > b.window.width;
+    if (a.ball != b.ball) return a.ball < b.ball;
+    return a.pocket < b.pocket;
+  });
 }
 
 PixelCell PixelRater::rate(Vec2 cue) const {
