@@ -28,6 +28,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "protocol/client_connection.h"
+#include "protocol/messages.h"
 
 extern char** environ;
 
@@ -239,25 +240,6 @@ struct GameLine {
   std::optional<SteadyClock::time_point> finished;       // its game_ended notice
 };
 
-const char* reasonName(int r) {
-  switch (r) {
-    case 1:
-      return "won";
-    case 2:
-      return "the loser's shot ended it";
-    case 3:
-      return "time";
-    case 4:
-      return "crashed";
-    case 7:
-      return "off-break test";
-    case 8:
-      return "concession";
-    default:
-      return "ended";
-  }
-}
-
 volatile std::sig_atomic_t g_interrupted = 0;
 void onInterrupt(int) {
   g_interrupted = 1;
@@ -460,7 +442,7 @@ int runMatch(const MatchOptions& o) {
                 .count();
         std::printf("%sgame %d/%d: %s (%s), %d shots, %.2f s\n", tty ? "\r" : "", game_no[id],
                     o.games, g.winner.empty() ? "no winner" : ("winner " + g.winner).c_str(),
-                    reasonName(g.end_reason), g.shots, secs);
+                    protocol::endReasonName(g.end_reason), g.shots, secs);
         std::fflush(stdout);
         ++printed_upto;
       }

@@ -448,4 +448,23 @@ std::optional<Error> helloMismatch(const Hello& hello) {
                    hello.protocol.substr(0, 64) + " version " + std::to_string(hello.version)};
 }
 
+const char* endReasonName(std::int64_t end_reason) {
+  switch (end_reason) {
+    case 1:
+      return "won";
+    case 2:
+      return "the loser's shot ended it";
+    case 3:
+      return "time";
+    case 4:
+      return "crashed";
+    case 7:
+      return "off-break test";
+    case 8:
+      return "concession";
+    default:
+      return "ended";
+  }
+}
+
 }  // namespace ghostball::protocol

@@ -214,6 +214,10 @@ struct GameEnded {
   bool operator==(const GameEnded&) const = default;
 };
 
+// A game's end reason in words, for tables and the viewer: 1 won, 2 the loser's shot ended it,
+// 3 time, 4 crashed (never collected its state), 7 off-break test, 8 concession.
+const char* endReasonName(std::int64_t end_reason);
+
 using Message = std::variant<Hello, RegisterAgent, GetShot, SubmitShot, Ping, Admin, HelloResult,
                              RegisterAgentResult, GetShotResult, SubmitShotResult, PingResult,
                              AdminResult, ErrorResponse, YourTurn, GameEnded>;

@@ -25,6 +25,27 @@ std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, i
   const physics::Ball* cue = in.placed->table.find(physics::kCueBall);
   if (cue == nullptr) return out;
   const PlannerParams& P = in.evaluator->params();
+  // A safety calls nothing; it is kept when its noiseless outcome is no foul and no loss.
+  const auto trySafety = [&](double phi, double v) {
+    rules::GameShot shot;
+    shot.cue_x = cue->pos.x;
+    shot.cue_y = cue->pos.y;
+    shot.ball = physics::kUnknownBall;
+    shot.pocket = physics::Pocket::kUnknown;
+    double wrapped = std::fmod(phi, 360.0);
+    if (wrapped < 0.0) wrapped += 360.0;
+    const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, wrapped, v}, P.theta_deg);
+    if (!p) return;
+    shot.params = *p;
+    const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
+    if (o.foul || o.lost || o.impossible) return;
+    Variant var;
+    var.shot = shot;
+    var.placement = in.placement;
+    var.safety = true;
+    var.prior = o.value;
+    out.push_back(var);
+  };
   for (const physics::Ball& b : in.placed->table) {
     if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
     if ((targets & shots::ballBit(b.id)) == 0) continue;
@@ -35,50 +56,14 @@ std::vector<Variant> safetyVariants(const AimInput& in, std::uint32_t targets, i
     for (const double f : kOffsets) {
       const double s = std::clamp(2.0 * physics::kBallRadius * f / dist, -1.0, 1.0);
       const double phi = physics::radiansToDegrees(centre + std::asin(s));
-      for (const double v : kSpeeds) {
-        rules::GameShot shot;
-        shot.cue_x = cue->pos.x;
-        shot.cue_y = cue->pos.y;
-        shot.ball = physics::kUnknownBall;
-        shot.pocket = physics::Pocket::kUnknown;
-        double wrapped = std::fmod(phi, 360.0);
-        if (wrapped < 0.0) wrapped += 360.0;
-        const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, wrapped, v}, P.theta_deg);
-        if (!p) continue;
-        shot.params = *p;
-        const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
-        if (o.foul || o.lost || o.impossible) continue;
-        Variant var;
-        var.shot = shot;
-        var.placement = in.placement;
-        var.safety = true;
-        var.prior = o.value;
-        out.push_back(var);
-      }
+      for (const double v : kSpeeds) trySafety(phi, v);
     }
   }
   // Too few direct contacts (the targets hidden or the cue ball on a cushion): sweep φ all
   // round, so kicks off the cushions that reach a target first are found by the simulator.
   if (static_cast<int>(out.size()) < max / 2) {
     for (double phi = 0.0; phi < 360.0; phi += kSweepStepDeg) {
-      for (const double v : kSweepSpeeds) {
-        rules::GameShot shot;
-        shot.cue_x = cue->pos.x;
-        shot.cue_y = cue->pos.y;
-        shot.ball = physics::kUnknownBall;
-        shot.pocket = physics::Pocket::kUnknown;
-        const auto p = legalParams(in.placed->table, {0.0, 0.0, 0.0, phi, v}, P.theta_deg);
-        if (!p) continue;
-        shot.params = *p;
-        const Outcome o = in.evaluator->simulate(*in.placed, shot, *p, scratch);
-        if (o.foul || o.lost || o.impossible) continue;
-        Variant var;
-        var.shot = shot;
-        var.placement = in.placement;
-        var.safety = true;
-        var.prior = o.value;
-        out.push_back(var);
-      }
+      for (const double v : kSweepSpeeds) trySafety(phi, v);
     }
   }
   std::stable_sort(out.begin(), out.end(),

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics/table.h"
+#include "protocol/messages.h"
 #include "server-sim/db.h"
 #include "server-sim/records.h"
 #include "server-sim/viewer/assets.h"
@@ -33,25 +34,6 @@ std::optional<std::int64_t> parseId(std::string_view s) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || v <= 0) return std::nullopt;
   return v;
-}
-
-const char* endReasonName(std::int64_t r) {
-  switch (r) {
-    case 1:
-      return "won";
-    case 2:
-      return "the loser's shot ended it";
-    case 3:
-      return "time";
-    case 4:
-      return "crashed";
-    case 7:
-      return "off-break test";
-    case 8:
-      return "concession";
-    default:
-      return "ended";
-  }
 }
 
 class Api {
@@ -94,7 +76,8 @@ class Api {
            {"game_no", g.integer(2)},
            {"status", g.text(3)},
            {"winner", g.isNull(4) ? json(nullptr) : json(g.text(4))},
-           {"end_reason", g.isNull(5) ? json(nullptr) : json(endReasonName(g.integer(5)))},
+           {"end_reason",
+            g.isNull(5) ? json(nullptr) : json(protocol::endReasonName(g.integer(5)))},
            {"submissions", g.integer(6)}});
     }
     return Response::json(out.dump());
@@ -111,23 +94,24 @@ class Api {
     g.args(id);
     if (!g.step()) return Response::jsonError(404, "no game " + std::to_string(id));
     const bool p1_is_agent1 = g.integer(5) == g.integer(12);
-    json out{{"game_id", id},
-             {"match_id", g.integer(0)},
-             {"game_no", g.integer(1)},
-             {"status", g.text(2)},
-             {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
-             {"end_reason", g.isNull(4) ? json(nullptr) : json(endReasonName(g.integer(4)))},
-             {"players", json::array({{{"agent_id", g.integer(5)},
-                                       {"name", g.text(7)},
-                                       {"noise", p1_is_agent1 ? g.text(13) : g.text(14)}},
-                                      {{"agent_id", g.integer(6)},
-                                       {"name", g.text(8)},
-                                       {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
-             {"ruleset", g.text(9)},
-             {"clock", g.real(10)},
-             {"mode", g.text(11)},
-             {"states", json::array()},
-             {"shots", json::array()}};
+    json out{
+        {"game_id", id},
+        {"match_id", g.integer(0)},
+        {"game_no", g.integer(1)},
+        {"status", g.text(2)},
+        {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
+        {"end_reason", g.isNull(4) ? json(nullptr) : json(protocol::endReasonName(g.integer(4)))},
+        {"players", json::array({{{"agent_id", g.integer(5)},
+                                  {"name", g.text(7)},
+                                  {"noise", p1_is_agent1 ? g.text(13) : g.text(14)}},
+                                 {{"agent_id", g.integer(6)},
+                                  {"name", g.text(8)},
+                                  {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
+        {"ruleset", g.text(9)},
+        {"clock", g.real(10)},
+        {"mode", g.text(11)},
+        {"states", json::array()},
+        {"shots", json::array()}};
     auto s = db.prepare(
         "SELECT id, seq, agent_id, state_json, time_left, time_left_opp, created_at FROM states "
         "WHERE game_id=?1 ORDER BY seq");
