@@ -39,6 +39,14 @@ std::string paramsText(const physics::ShotParams& p) {
          "°, φ " + fixed(p.phi, 1) + "°, v " + fixed(p.v, 2) + " m/s";
 }
 
+void addZones(TableSvg& svg, const rules::GameState& state) {
+  agent::position::ShapeZoneOptions zo;
+  zo.pocketable = playerMask(state);
+  agent::position::ShapeZones zones;
+  zones.compute(state.table, zo);
+  svg.shapeZones(zones);
+}
+
 void addHeat(TableSvg& svg, const rules::GameState& state, double cell) {
   agent::position::PixelOptions po;
   po.cell = cell;
@@ -89,7 +97,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
   r->add_option("--game", o.game, "Game id in --db");
   r->add_option("--shot", o.shot, "Shot number K in the game (from 1, as the viewer counts)");
   r->add_flag("--heat", o.heat, "Add the position rating heat map for the player to move");
-  r->add_flag("--zones", o.zones, "Add the shape zones (not available in this build)");
+  r->add_flag("--zones", o.zones, "Add the shape zones of the player to move (before the shot)");
   r->add_option("--cell", o.cell, "Heat map grid (m)")->capture_default_str();
   r->add_option("--scale", o.px_per_m, "Pixels per metre")
       ->check(CLI::Range(50.0, 2000.0))
@@ -100,11 +108,6 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
 
 int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   try {
-    if (o.zones) {
-      throw std::runtime_error(
-          "--zones: shape zones are not available in this build (agent/position/shape_zones.h "
-          "is not part of it yet)");
-    }
     if (o.out.empty()) throw std::runtime_error("-o FILE is required (\"-\" for stdout)");
     if (!(o.cell >= 0.002 && o.cell <= 0.2)) throw std::runtime_error("--cell: 0.002 to 0.2 m");
     TableSvg svg(o.px_per_m);
@@ -125,6 +128,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       result.args(o.game, o.shot - 1);
       const bool has = result.step();
       if (o.heat) addHeat(svg, shot.before, o.cell);
+      if (o.zones) addZones(svg, shot.before);
       svg.caption("game " + std::to_string(o.game) + ", shot " + std::to_string(o.shot) +
                   (has ? " by " + result.text(1) + ": " + result.text(0) : std::string()));
       if (shot.ran) {
@@ -145,6 +149,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       if (o.state.empty()) throw std::runtime_error("give a STATE, or --db --game --shot");
       const rules::GameState state = loadGameState(o.state);
       if (o.heat) addHeat(svg, state, o.cell);
+      if (o.zones) addZones(svg, state);
       if (!o.params.empty()) {
         rules::GameShot shot;
         shot.params = parseParams(o.params);

@@ -7,8 +7,8 @@
 // it. With --db, shot K (1-based, submission order, as the viewer numbers them) is simulated
 // again from its recorded state and executed parameters. Either way the picture shows the balls
 // before the strike, every moving ball's trajectory and where it came to rest. --heat adds the
-// pixelwise position rating (agent/position/pixel_rating.h) for the player to move; --zones is
-// reserved for the shape zones of agent/position/shape_zones.h, not in this build yet.
+// pixelwise position rating (agent/position/pixel_rating.h) for the player to move; --zones
+// their shape zones (agent/position/shape_zones.h).
 #pragma once
 
 #include <cstdint>

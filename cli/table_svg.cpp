@@ -113,6 +113,23 @@ void TableSvg::heatMap(const agent::position::PixelGrid& grid) {
   heat_ += "</g>\n";
 }
 
+void TableSvg::shapeZones(const agent::position::ShapeZones& zones) {
+  zones_ +=
+      "<g id=\"shape-zones\" stroke=\"#000000\" stroke-opacity=\"0.25\" stroke-width=\"0.5\">\n";
+  for (const agent::position::ShapeZone& z : zones.zones()) {
+    std::string points;
+    for (int i = 0; i < z.polygon.count; ++i) {
+      if (i > 0) points += ' ';
+      points += num(px(z.polygon[i].x)) + "," + num(py(z.polygon[i].y));
+    }
+    zones_ += "<polygon class=\"zone\" data-ball=\"" + std::to_string(int{z.ball}) +
+              "\" data-pocket=\"" + std::string(physics::pocketName(z.pocket)) +
+              "\" data-rating=\"" + num(z.rating) + "\" points=\"" + points + "\" fill=\"" +
+              ballColour(z.ball) + "\" fill-opacity=\"" + num(0.05 + 0.3 * z.rating) + "\"/>\n";
+  }
+  zones_ += "</g>\n";
+}
+
 void TableSvg::trajectory(physics::BallId ball, const std::vector<physics::Vec2>& points_m) {
   if (points_m.size() < 2) return;
   paths_ += "<polyline class=\"path\" data-id=\"" + std::to_string(ball) + "\" fill=\"none\"" +
@@ -191,6 +208,7 @@ std::string TableSvg::str() const {
   s += "<ellipse cx=\"" + num(px(physics::kFootSpotX)) + "\" cy=\"" + num(py(physics::kFootSpotY)) +
        "\" rx=\"2\" ry=\"2\" fill=\"#ffffff\" opacity=\"0.5\"/>\n";
   s += heat_;
+  s += zones_;
   // Pockets as ellipses, so that the only <g class="ball"> circles are balls: corner mouths
   // 0.11 m, side mouths 0.12 m wide (spec §1), centred on the corners and the long rails' middle.
   struct P {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agent/position/pixel_rating.h"
+#include "agent/position/shape_zones.h"
 #include "physics/table.h"
 #include "physics/table_state.h"
 
@@ -17,9 +18,12 @@ class TableSvg {
  public:
   explicit TableSvg(double px_per_m = 300.0);
 
-  // Layers, drawn in this order whatever order they are added in: heat map, trajectories,
-  // resting places, balls, caption.
+  // Layers, drawn in this order whatever order they are added in: heat map, shape zones,
+  // trajectories, resting places, balls, caption.
   void heatMap(const agent::position::PixelGrid& grid);
+  // Each zone a polygon in its ball's colour, more opaque the better rated (thesis figure 2.7),
+  // with data-ball / data-pocket / data-rating attributes.
+  void shapeZones(const agent::position::ShapeZones& zones);
   void trajectory(physics::BallId ball, const std::vector<physics::Vec2>& points_m);
   void restingPlace(physics::BallId ball, physics::Vec2 pos_m);  // a dashed outline
   // The in-play balls of `table` (pocketed and off-table balls are not drawn). `called` gets a
@@ -36,7 +40,7 @@ class TableSvg {
 
   double scale_;  // px/m
   double width_ = 0.0, height_ = 0.0;
-  std::string heat_, paths_, rests_, balls_, caption_;
+  std::string heat_, zones_, paths_, rests_, balls_, caption_;
   physics::Pocket called_pocket_ = physics::Pocket::kUnknown;
   int caption_lines_ = 0;
 };

@@ -108,6 +108,10 @@ TEST_CASE("render: a state's SVG is well-formed XML with one ball group per ball
   state.table.balls[7].state = physics::BallState::kPocketedNE;
   state.table.balls[11].state = physics::BallState::kPocketedE;
   state.table.balls[14].state = physics::BallState::kNotInPlay;
+  // Three balls out of the rack, in the open, so the player has direct shots (shape zones).
+  state.table.balls[1].pos = {0.25, 1.00};
+  state.table.balls[2].pos = {0.85, 1.30};
+  state.table.balls[5].pos = {0.50, 1.90};
   const fs::path some = tmp.path / "some.txt";
   std::ofstream(some) << rules::formatGameState(state) << "\n";
   const fs::path svg2 = tmp.path / "some.svg";
@@ -120,6 +124,36 @@ TEST_CASE("render: a state's SVG is well-formed XML with one ball group per ball
   }
   // The heat map is there (cells are rects inside g#heat).
   CHECK(std::stoi(xpath(svg2, "count(//*[@id='heat']/*)")) > 10);
+
+  // --zones: shape zones drawn as polygons, each tagged with a ball the state has in play (not
+  // the cue ball), every vertex on the cloth.
+  const fs::path svg3 = tmp.path / "zones.svg";
+  REQUIRE(run(kCli + " render " + some.string() + " --zones -o " + svg3.string()).status == 0);
+  REQUIRE(run("xmllint --noout " + svg3.string()).status == 0);
+  CHECK(std::stoi(xpath(svg3, "count(//*[@id='shape-zones']/*[local-name()='polygon'])")) > 10);
+  const std::string zone_balls = xpath(svg3, "//*[@id='shape-zones']/*/@data-ball");
+  const std::regex ball_attr(R"re(data-ball="(\d+)")re");
+  int tagged = 0;
+  for (std::sregex_iterator it(zone_balls.begin(), zone_balls.end(), ball_attr), end; it != end;
+       ++it) {
+    const int id = std::stoi((*it)[1]);
+    const physics::Ball* b = state.table.find(static_cast<physics::BallId>(id));
+    REQUIRE(b != nullptr);
+    CHECK(id != 0);
+    CHECK(physics::isInPlay(b->state));
+    ++tagged;
+  }
+  CHECK(tagged > 10);
+  const std::string zone_points = xpath(svg3, "//*[@id='shape-zones']/*/@points");
+  const std::regex point(R"re(([-0-9.]+),([-0-9.]+))re");
+  for (std::sregex_iterator it(zone_points.begin(), zone_points.end(), point), end; it != end;
+       ++it) {
+    const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+    CHECK(x >= pxOf(0.0) - 1e-6);
+    CHECK(x <= pxOf(1.116) + 1e-6);
+    CHECK(y >= pyOf(2.236) - 1e-6);
+    CHECK(y <= pyOf(0.0) + 1e-6);
+  }
 }
 
 TEST_CASE("render: a recorded shot shows its balls and trajectories ending where the records say",
@@ -192,9 +226,6 @@ TEST_CASE("render: bad input is a clear error, not a crash", "[render]") {
       run(kCli + " render --db " + (tmp.path / "none.db").string() + " --game 1 --shot 1" + out);
   CHECK(no_db.status == 1);
   CHECK(no_db.output.find("cannot open") != std::string::npos);
-  const Run zones = run(kCli + " render --zones 'x'" + out);
-  CHECK(zones.status == 1);
-  CHECK(zones.output.find("not available") != std::string::npos);
   const Run params = run(kCli + " render 'x' --params '1 2'" + out);
   CHECK(params.status == 1);
   CHECK_FALSE(fs::exists(tmp.path / "x.svg"));
