@@ -258,6 +258,13 @@ TEST_CASE("xmlrpc: malformed calls get a fault and the server keeps serving", "[
       {"multicall",
        call("system.multicall", "<param><value><array><data/></array></value></param>")},
       {"too few", call("get_shot", i4(a))},
+      // Each of these crashed Debian 12's xmlrpc-c (1.33.14) inside its parser (fuzz_xmlrpc).
+      {"bad i8", call("get_shot", "<param><value><i8>+</i8></value></param>" + str("pw"))},
+      {"bad ex:i8", call("get_shot", "<param><value><ex:i8>x</ex:i8></value></param>" + str("pw"))},
+      {"i8 by entity",
+       "<?xml version=\"1.0\"?><!DOCTYPE methodCall [<!ENTITY e \"<i8>x</i8>\">]><methodCall>"
+       "<methodName>get_shot</methodName><params><param><value>&e;</value></param></params>"
+       "</methodCall>"},
       {"too many", call("get_shot", i4(a) + str("pw") + str("x"))},
       {"string for int", call("get_shot", str("1") + str("pw"))},
       {"int for string", call("register_agent", str("n") + str("c") + i4(5) + str(""))},
