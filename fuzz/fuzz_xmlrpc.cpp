@@ -14,6 +14,7 @@
 
 #include "fuzz/fuzz_common.h"
 #include "physics/rng.h"
+#include "protocol/xmlrpc_guard.h"
 #include "rules/game.h"
 #include "server-sim/xmlrpc/xmlrpc_api.h"
 
@@ -74,6 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     fuzz::fail("handle() answered with something that is not an XML-RPC response", response);
   }
+  // The body as a response, the way ghostball-agent --xmlrpc reads one: the guard first.
+  if (ghostball::protocol::xmlRpcHazard(body)) return 0;
   try {
     xmlrpc_c::rpcOutcome outcome;
     xmlrpc_c::xml::parseResponse(body, &outcome);

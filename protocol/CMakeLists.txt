@@ -14,6 +14,7 @@ add_library(ghostball_protocol_wire
   json_reader.cpp
   state_json.cpp
   messages.cpp
+  xmlrpc_guard.cpp
 )
 target_include_directories(ghostball_protocol_wire PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_physics nlohmann_json::nlohmann_json

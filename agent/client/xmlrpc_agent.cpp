@@ -13,6 +13,7 @@
 
 #include "agent/client/xmlrpc_transport.h"
 #include "physics/noise.h"
+#include "protocol/xmlrpc_guard.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
@@ -30,6 +31,8 @@ constexpr std::chrono::milliseconds kErrorPause{1'000};  // after a fault or tra
 // A call's answer: a value, or why there is none (a fault is reported as kBadResponse with the
 // fault's code and string).
 Result<xmlrpc_c::value> parseAnswer(const std::string& xml) {
+  if (const auto why = protocol::xmlRpcHazard(xml))
+    return Error{ErrorCode::kBadResponse, "not an XML-RPC response this client accepts: " + *why};
   try {
     xmlrpc_c::rpcOutcome outcome;
     xmlrpc_c::xml::parseResponse(xml, &outcome);

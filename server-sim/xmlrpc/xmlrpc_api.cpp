@@ -13,6 +13,7 @@
 #include <xmlrpc-c/xml.hpp>
 
 #include "physics/noise.h"
+#include "protocol/xmlrpc_guard.h"
 #include "rules/game_codec.h"
 
 namespace ghostball::server::xmlrpc {
@@ -203,31 +204,6 @@ xmlrpc_c::value submitShot(AgentBackend& backend, const xmlrpc_c::paramList& lis
 
 }  // namespace
 
-// Debian 12's xmlrpc-c (1.33.14) crashes (a bad format argument in its fault message) on any
-// <i8> whose text is not a valid 64-bit integer — found by fuzz_xmlrpc. No method of this API
-// takes an i8, so calls naming one are refused before the library sees them; so are DTDs (their
-// entities can expand to such an element) and NUL bytes (another encoding could hide one). The
-// check looks only for the element name, which XML cannot write in any other form; a false
-// positive (the text "i8>" after a colon in a string) costs that call a fault, nothing more.
-namespace {
-
-std::optional<std::string> refusedBeforeParsing(std::string_view body) {
-  if (body.find('\0') != std::string_view::npos) return "NUL byte in the call";
-  if (body.find("<!DOCTYPE") != std::string_view::npos) return "DTDs are not accepted";
-  for (std::size_t p = body.find("i8"); p != std::string_view::npos; p = body.find("i8", p + 1)) {
-    if (p == 0 || p + 2 >= body.size()) continue;
-    const char before = body[p - 1];
-    const char after = body[p + 2];
-    const bool name_start = before == '<' || before == '/' || before == ':';
-    const bool name_end = after == '>' || after == '/' || after == ' ' || after == '\t' ||
-                          after == '\r' || after == '\n';
-    if (name_start && name_end) return "i8 values are not accepted (no method takes one)";
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
 std::string faultResponse(int code, const std::string& message) {
   try {
     return responseFor(
@@ -246,7 +222,7 @@ std::string XmlRpcApi::handle(std::string_view body) const {
     return faultResponse(kFaultParse, "call of " + std::to_string(body.size()) +
                                           " bytes is over the limit of " +
                                           std::to_string(kMaxBodyBytes));
-  if (const auto why = refusedBeforeParsing(body))
+  if (const auto why = protocol::xmlRpcHazard(body))
     return faultResponse(kFaultParse, "not an XML-RPC call this server accepts: " + *why);
   std::string method;
   xmlrpc_c::paramList params;
