@@ -37,16 +37,22 @@ struct ScriptedServer {
       std::string method;
       xmlrpc_c::paramList params;
       xmlrpc_c::xml::parseCall(req.body, &method, &params);
-      xmlrpc_c::rpcOutcome out = answer(method, params);
+      std::string raw;
+      xmlrpc_c::rpcOutcome out = answer(method, params, raw);
       http::Response r;
       r.content_type = "text/xml";
-      xmlrpc_c::xml::generateResponse(out, &r.body);
+      if (!raw.empty())
+        r.body = raw;
+      else
+        xmlrpc_c::xml::generateResponse(out, &r.body);
       return r;
     });
     REQUIRE(!web.start());
   }
 
-  xmlrpc_c::rpcOutcome answer(const std::string& method, const xmlrpc_c::paramList& p) {
+  // `raw`, when set, is sent instead of the outcome.
+  xmlrpc_c::rpcOutcome answer(const std::string& method, const xmlrpc_c::paramList& p,
+                              std::string& raw) {
     std::lock_guard<std::mutex> lock(mu);
     if (method == "register_agent") return xmlrpc_c::rpcOutcome(xmlrpc_c::value_int(7));
     if (method == "get_shot") {
@@ -54,6 +60,14 @@ struct ScriptedServer {
       // First a fault, then a string where a struct belongs: the client must carry on.
       if (get_shots == 1) return xmlrpc_c::rpcOutcome(xmlrpc_c::fault("database is down"));
       if (get_shots == 2) return xmlrpc_c::rpcOutcome(xmlrpc_c::value_string("surprise"));
+      // Then a malformed i8, on which Debian's xmlrpc-c crashes unless the client's guard
+      // refuses the body first (protocol/xmlrpc_guard.h).
+      if (get_shots == 3) {
+        raw =
+            "<?xml version=\"1.0\"?><methodResponse><params><param><value><i8>x</i8></value>"
+            "</param></params></methodResponse>";
+        return xmlrpc_c::rpcOutcome(xmlrpc_c::value_int(0));
+      }
       std::map<std::string, xmlrpc_c::value> s;
       s["shot_available"] = xmlrpc_c::value_boolean(offer_shot);
       if (offer_shot) {
@@ -100,7 +114,7 @@ TEST_CASE(
   CHECK(WIFEXITED(agent.status));
   CHECK(WEXITSTATUS(agent.status) == 3);
   std::lock_guard<std::mutex> lock(server.mu);
-  CHECK(server.get_shots == 3);  // the fault, the wrong type, then the state
+  CHECK(server.get_shots == 4);  // the fault, the wrong type, the bad i8, then the state
   // AIBase: the shot, 10 resubmissions of the same shot, then DEC_CONCEDE (4).
   REQUIRE(server.submits.size() == 12);
   const auto& first = server.submits.front();
