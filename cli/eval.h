@@ -33,6 +33,7 @@ struct EvalOptions {
   std::string ruleset = "fastfiz";  // fastfiz | bca
   double clock = 600.0;             // s per player per game (the tournament's); 0: no limit
   std::string json;                 // also write the results here
+  std::string lost_positions;       // also write the positions of lost shot turns here
   bool progress = true;             // the progress bar on stderr
 };
 
@@ -64,6 +65,13 @@ inline constexpr int kLossCauses = 3;
 const char* lossCauseName(LossCause c);
 const char* turnLossName(TurnLoss l);
 
+// A position in which a lost shot turn was decided (or the one before it), as a comment line and
+// a FastFiz GameState string: `eval runout` and `ghostball plan` read these back.
+struct LostPosition {
+  std::string comment;  // e.g. "lost shot 7 (position), game 12"
+  std::string state;    // formatGameState
+};
+
 // What one side did in one game, from the loop's per-turn records.
 struct SideTally {
   int shots = 0;        // shot turns (decision turns not included)
@@ -79,6 +87,9 @@ struct SideTally {
   int loss_causes[kLossCauses] = {};  // lost shot turns by LossCause
   TurnLoss first_loss = TurnLoss::kNone;
   bool ran_out = false;  // won without ever losing the turn
+  // The positions around each lost shot turn, for --lost-positions: the state the lost shot was
+  // decided on and the one before it in the same visit (where the position was played for).
+  std::vector<LostPosition> lost_positions;
 };
 
 struct GameTally {
@@ -120,7 +131,8 @@ struct OffBreakResult {
   int break_shots = 0, break_kept = 0, breaks_pocketing = 0;
   int loss_causes[kLossCauses] = {};
   TimeStats think;
-  double seconds = 0.0;  // wall time of the run
+  double seconds = 0.0;        // wall time of the run
+  std::string lost_positions;  // lostPositionsText of the games, the measured player's side
 };
 
 // Off-break games (the player breaks, the conceder answers): the numbers of both offbreak and
@@ -162,6 +174,7 @@ struct RunoutResult {
   int loss_causes[kLossCauses] = {};
   TimeStats think;
   double seconds = 0.0;
+  std::string lost_positions;  // lostPositionsText of the runs
 };
 RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState>& positions);
 void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
@@ -169,6 +182,10 @@ void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
 // `count` mid-game 8-ball positions with a shot required: from seeded racks, greedy against
 // greedy at E_FastFiz noise for a seeded number of turns; the clocks are set to 0 (no limit).
 std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed);
+
+// The lost-turn positions of `games` as a positions file (parsePositions reads it back); game i
+// of the run is tallies[i].
+std::string lostPositionsText(const std::vector<GameTally>& games, int side);
 
 // JSON forms (written by --json).
 std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const char* command);

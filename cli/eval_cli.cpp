@@ -36,11 +36,15 @@ std::string readFile(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void writeJson(const std::string& path, const std::string& text) {
+void writeText(const std::string& path, const std::string& text) {
   if (path.empty()) return;
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << text << "\n";
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+void writeJson(const std::string& path, const std::string& text) {
+  writeText(path, text + "\n");
 }
 
 // The flags every eval command shares. `with_player`: --player/--params/--threads (match names
@@ -73,6 +77,11 @@ void commonFlags(CLI::App* c, EvalOptions& o, bool with_games, bool with_player)
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   c->add_option("--json", o.json, "Also write the results as JSON here");
+  if (with_player) {
+    c->add_option("--lost-positions", o.lost_positions,
+                  "Also write the positions of the player's lost shot turns here (a positions "
+                  "file: the state of each lost shot and of the shot before it)");
+  }
   c->add_flag("--no-progress{false}", o.progress, "No progress bar on stderr");
 }
 
@@ -146,12 +155,14 @@ std::optional<int> runEvalCli(const EvalCli& c) {
     const OffBreakResult r = evalOffBreak(c.offbreak_o);
     printOffBreak(std::cout, c.offbreak_o, r);
     writeJson(c.offbreak_o.json, offBreakJson(c.offbreak_o, r, "offbreak"));
+    writeText(c.offbreak_o.lost_positions, r.lost_positions);
     return 0;
   }
   if (*c.success) {
     const OffBreakResult r = evalSuccess(c.success_o);
     printSuccess(std::cout, c.success_o, r);
     writeJson(c.success_o.json, offBreakJson(c.success_o, r, "success"));
+    writeText(c.success_o.lost_positions, r.lost_positions);
     return 0;
   }
   if (*c.match) {
@@ -166,6 +177,7 @@ std::optional<int> runEvalCli(const EvalCli& c) {
     const RunoutResult r = evalRunout(c.runout_o, positions);
     printRunout(std::cout, c.runout_o, r);
     writeJson(c.runout_o.json, runoutJson(c.runout_o, r));
+    writeText(c.runout_o.lost_positions, r.lost_positions);
     return 0;
   }
   if (*c.positions) {

@@ -55,6 +55,7 @@ OffBreakResult breakerGames(const EvalOptions& o, const std::string& opponent,
     think.insert(think.end(), s.think_s.begin(), s.think_s.end());
   }
   r.think = timeStats(std::move(think));
+  r.lost_positions = lostPositionsText(games, 0);
   r.seconds = secondsSince(t0);
   return r;
 }

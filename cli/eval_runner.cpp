@@ -16,6 +16,7 @@
 #include "cli/eval.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
+#include "rules/game_codec.h"
 
 namespace ghostball::cli {
 namespace {
@@ -218,6 +219,8 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
   agent::LocalGameOptions lo = base;
   int last_shooter = -1;  // the side of the previous shot turn, for visits
   bool lost[2] = {false, false};
+  std::string visit_previous[2];  // the state before the side's previous shot of this visit
+  int shot_number[2] = {0, 0};
   lo.on_shot = [&](const agent::ShotRecord& r) {
     SideTally& s = t.side[r.shooter];
     s.think_s.push_back(r.think_seconds);
@@ -226,13 +229,20 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       return true;
     }
     ++s.shots;
-    if (last_shooter != r.shooter) ++s.visits;
+    ++shot_number[r.shooter];
+    if (last_shooter != r.shooter) {
+      ++s.visits;
+      visit_previous[r.shooter].clear();
+    }
     last_shooter = r.shooter;
+    const std::string before =
+        r.state_before != nullptr ? rules::formatGameState(*r.state_before) : std::string();
     if (r.report.physics_executed && r.report.verdict.foul) ++s.fouls;
     s.balls_pocketed += r.object_balls_pocketed;
     const bool is_break = r.turn_type == rules::TurnType::kBreak;
     if (is_break) ++s.break_shots;
     if (r.kept_turn) {
+      visit_previous[r.shooter] = before;
       ++s.kept;
       if (is_break) {
         ++s.break_kept;
@@ -242,7 +252,14 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
     }
     if (!lost[r.shooter]) s.first_loss = classify(r);
     if (r.report.physics_executed && !r.timed_out && r.state_before != nullptr) {
-      ++s.loss_causes[static_cast<int>(lossCause(r, lo.ruleset))];
+      const LossCause cause = lossCause(r, lo.ruleset);
+      ++s.loss_causes[static_cast<int>(cause)];
+      const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
+                               turnLossName(classify(r)) + "; " + lossCauseName(cause) + ")";
+      if (!visit_previous[r.shooter].empty()) {
+        s.lost_positions.push_back({"before lost " + what, visit_previous[r.shooter]});
+      }
+      s.lost_positions.push_back({"lost " + what, before});
     }
     lost[r.shooter] = true;
     return r.shooter != stop_at_turn_loss_of;
@@ -259,6 +276,16 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
     }
   }
   return t;
+}
+
+std::string lostPositionsText(const std::vector<GameTally>& games, int side) {
+  std::string out;
+  for (std::size_t i = 0; i < games.size(); ++i) {
+    for (const LostPosition& p : games[i].side[side].lost_positions) {
+      out += "# game " + std::to_string(i) + ": " + p.comment + "\n" + p.state + "\n";
+    }
+  }
+  return out;
 }
 
 TimeStats timeStats(std::vector<double> s) {

@@ -52,6 +52,7 @@ RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState
     think.insert(think.end(), s.think_s.begin(), s.think_s.end());
   }
   r.think = timeStats(std::move(think));
+  r.lost_positions = lostPositionsText(games, 0);
   r.seconds = secondsSince(t0);
   return r;
 }

@@ -92,3 +92,12 @@ target_compile_definitions(ghostball_xmlrpc_tests PRIVATE
   GHOSTBALL_AGENT_EXE="$<TARGET_FILE:ghostball-agent>")
 add_dependencies(ghostball_xmlrpc_tests ghostball-server ghostball-agent)
 catch_discover_tests(ghostball_xmlrpc_tests)
+
+# catch_discover_tests splits a test name at ';' and Catch reads a leading '-' as a flag: such a
+# test becomes ctest entries that match no test case and "pass" without running anything.
+# (Catch 2's --list-test-names-only exits with the number of tests listed.)
+foreach(binary ghostball_tests ghostball_server_tests ghostball_xmlrpc_tests)
+  add_test(NAME ${binary}_names_are_ctest_safe COMMAND sh -c
+    "$<TARGET_FILE:${binary}> --list-test-names-only > ${binary}.names; test -s ${binary}.names && ! grep -nE ';|^-' ${binary}.names"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

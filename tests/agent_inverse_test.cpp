@@ -73,7 +73,7 @@ BallMotion paperStrike(const ShotParams& s) {
 
 }  // namespace
 
-TEST_CASE("inverse: thesis figure 3.2 is the paper's strike; ours negates a and has the fudges",
+TEST_CASE("inverse: thesis figure 3.2 is the paper's strike, ours negates a and has the fudges",
           "[inverse]") {
   // The thesis's table for figure 3.2, to its six decimals.
   const Vec2 thesis_v{0.390659, 0.182167};

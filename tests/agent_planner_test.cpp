@@ -369,3 +369,42 @@ TEST_CASE("jpool: the φ sweep finds a pot where the step trees have none", "[ag
   CHECK(after.turn_type == rules::TurnType::kWin);
   CHECK(after.cur_player_started == s.cur_player_started);  // the shooter is the winner
 }
+
+TEST_CASE("jpool: term G plays the 8 out of its cluster while the group still has balls",
+          "[agent][planner]") {
+  // From `ghostball eval positions --count 400 --seed 5`: stripes to shoot with five balls left;
+  // the 8 sits among 2, 3, 5, 6 and 9 below the foot spot. The no-noise off-break losses were
+  // all games where the group was cleared and the 8 was still buried like this.
+  const auto parsed = rules::parseGameState(
+      "1 0 0 0 0 16 0.028575 1 0 0.55444373328761864528 0.56635331086161933012 0.0285749999999999"
+      "99706 8 1 1.0428086425245897129 2.20283461154489002 0.028574999999999999706 1 2 0.52556356"
+      "048499652811 0.50704052876813032746 0.028574999999999999706 1 3 0.5891246523420632375 0.51"
+      "096070953723160546 0.028574999999999999706 1 4 0.26934974639655157036 0.047475531262300481"
+      "317 0.028574999999999999706 1 5 0.55804372816162606252 0.45980106129161169015 0.0285749999"
+      "99999999706 1 6 0.61630806529164461338 0.45864038420681257913 0.028574999999999999706 5 7 "
+      "0.043496727940790340383 0.062860017989730176957 0.028574999999999999706 1 8 0.519380235059"
+      "01165233 0.40280408388181948576 0.028574999999999999706 1 9 0.58801467586265832033 0.40802"
+      "984491086219387 0.028574999999999999706 1 10 0.67261510208044683612 0.4271893762209610923 "
+      "0.028574999999999999706 8 11 1.0811572338851773711 2.1644860201843005854 0.028574999999999"
+      "999706 1 12 0.50014014672678430706 0.063729045608732062811 0.028574999999999999706 1 13 0."
+      "92872478409700698343 0.17703177580277976166 0.028574999999999999706 1 14 0.730616110596759"
+      "01636 0.29440125157226088026 0.028574999999999999706 7 15 0.048581182478541581893 2.178224"
+      "4365480214476  0 0");
+  REQUIRE(parsed);
+  const rules::GameState s = parsed.value();
+  const physics::Vec2 eight_before = s.table.find(physics::kEightBall)->pos;
+  const auto eight_moved = [&](const PlannerParams& params) {
+    JPoolPlanner planner(params, 1, 1);
+    const Plan p = planner.plan(s, physics::Noise::none(), Clock::unlimited());
+    rules::GameState after = s;
+    const rules::ShotReport r = playNoiseless(after, p.shot);
+    CHECK(r.result == rules::ShotResult::kOk);  // the turn is kept either way
+    return norm(after.table.find(physics::kEightBall)->pos - eight_before);
+  };
+  PlannerParams with_g;
+  REQUIRE(with_g.lambda_eight > 0.0);  // on by default
+  PlannerParams without_g = with_g;
+  without_g.lambda_eight = 0.0;
+  CHECK(eight_moved(with_g) > 0.05);     // m: the 8 is knocked out of the cluster
+  CHECK(eight_moved(without_g) < 0.01);  // the control: without G the 8 stays put
+}

@@ -17,7 +17,9 @@ namespace {
 
 const std::string kTable = "1 0.028575 1 0 0.5 1.5";
 
-CodecError errorOf(const std::string& text) { return rules::parseGameState(text).error().code; }
+CodecError errorOf(const std::string& text) {
+  return rules::parseGameState(text).error().code;
+}
 
 GameState sample8() {
   GameState g;
@@ -65,7 +67,7 @@ TEST_CASE("9-ball state: foul counters instead of open/solids", "[codec]") {
   CHECK(g.turn_type == TurnType::kNineBallFirstShot);
   CHECK(g.fouls == 1);
   CHECK(g.fouls_opp == 2);
-  CHECK(g.open_table);   // NineBallState's getters
+  CHECK(g.open_table);  // NineBallState's getters
   CHECK_FALSE(g.solids);
   CHECK(rules::formatGameState(g) == "2 8 300 250.5 1 1 0.028575 1 0 0.5 1.5  1 2");
   CHECK(errorOf("2 0 0 0 1 " + kTable + " -1 0") == CodecError::kOutOfRange);
@@ -159,8 +161,7 @@ TEST_CASE("LogWriter: sticky precision across lines", "[codec][log]") {
 }
 
 TEST_CASE("malformed log lines give typed errors", "[codec][log][errors]") {
-  const std::string shot =
-      "SHOT 0 0 10 270 2 0 0 10 270 2 16 6 0 0.5 1.8 1 5 1 \"A\" \"B\"\n";
+  const std::string shot = "SHOT 0 0 10 270 2 0 0 10 270 2 16 6 0 0.5 1.8 1 5 1 \"A\" \"B\"\n";
   REQUIRE(rules::parseLog(shot).ok());
   CHECK(rules::parseLog("GTYPE 1\nFOO 1\n").error().code == CodecError::kBadLogLine);
   CHECK(rules::parseLog("GTYPE 1\nFOO 1\n").error().position == 8);
@@ -174,9 +175,9 @@ TEST_CASE("malformed log lines give typed errors", "[codec][log][errors]") {
   CHECK(rules::parseLog("SHOT 0 0 10 270 2 0 0 10 270 2 16 6 6 0.5 1.8 1 5 1 \"A\" \"B\"")
             .error()
             .code == CodecError::kUnknownEnumValue);
-  CHECK(rules::parseLog("SHOT 0 0 10 270 2 0 0 10 270 2 16 6 0 0.5 1.8 1 5 1 A \"B\"")
-            .error()
-            .code == CodecError::kBadLogLine);
+  CHECK(
+      rules::parseLog("SHOT 0 0 10 270 2 0 0 10 270 2 16 6 0 0.5 1.8 1 5 1 A \"B\"").error().code ==
+      CodecError::kBadLogLine);
   CHECK(rules::parseLog("SHOT 0 0 10 270 2 0 0 10 270 2 16 6 0 0.5 1.8 1 5 1 \"A\" \"B")
             .error()
             .code == CodecError::kBadLogLine);

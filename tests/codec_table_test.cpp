@@ -15,7 +15,9 @@ using namespace ghostball::physics;
 
 namespace {
 
-CodecError errorOf(const std::string& text) { return parseTableState(text).error().code; }
+CodecError errorOf(const std::string& text) {
+  return parseTableState(text).error().code;
+}
 
 TableState twoBalls() {
   TableState t;
@@ -73,9 +75,10 @@ TEST_CASE("numbers are read with C++ >> spelling rules", "[codec]") {
   CHECK(std::signbit(p.value().balls[1].pos.y));
   // Each accepted token reads as `>>` reads it; each token `>>` cannot read whole is rejected.
   for (const char* token :
-       {"+5", "5.", ".5", "007", "1E3", "-0", "1e-400", "4.9e-324", "1e308", "0.1", "-.5e-3",
-        "5.e3", "1e309", "-1e309", "1e", "1e+", "0x10", "nan", "inf", "NAN", "1.5.3", ".", "+",
-        "-", "e5", ".e5", "1,5", "1..2", "--1", "0.5-1.5", "1e5e", "\x01"}) {
+       {"+5",    "5.",  ".5",     "007",  "1E3",   "-0",      "1e-400", "4.9e-324",
+        "1e308", "0.1", "-.5e-3", "5.e3", "1e309", "-1e309",  "1e",     "1e+",
+        "0x10",  "nan", "inf",    "NAN",  "1.5.3", ".",       "+",      "-",
+        "e5",    ".e5", "1,5",    "1..2", "--1",   "0.5-1.5", "1e5e",   "\x01"}) {
     double ours = 0;
     const CodecError e = parseDoubleToken(token, ours);
     std::istringstream is(token);
@@ -158,7 +161,7 @@ TEST_CASE("malformed tables give typed errors with positions", "[codec][errors]"
   CHECK(parseTableState("1 0.028575 1 0 0.5 1.5 junk").error().position == 23);
 }
 
-TEST_CASE("sixteen balls fit; a full FastFiz rack string round-trips", "[codec]") {
+TEST_CASE("sixteen balls fit, a full FastFiz rack string round-trips", "[codec]") {
   std::string s = "16";
   for (int id = 0; id < 16; ++id) s += " 0.028575 1 " + std::to_string(id) + " 0.5 0.5";
   const auto p = parseTableState(s);

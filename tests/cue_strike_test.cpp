@@ -98,7 +98,7 @@ TEST_CASE("centre hit with an elevated cue gives pure backspin about the horizon
   }
 }
 
-TEST_CASE("right english (a > 0) spins the ball counter-clockwise; a and -a mirror",
+TEST_CASE("right english (a > 0) spins the ball counter-clockwise, a and -a mirror",
           "[cue_strike]") {
   for (double theta : {0.0, 10.0}) {
     const Ball right = strike(10.0, 0.0, theta, 120.0, 2.0);
@@ -115,7 +115,7 @@ TEST_CASE("right english (a > 0) spins the ball counter-clockwise; a and -a mirr
   }
 }
 
-TEST_CASE("follow (b > 0) gives forward roll; b = 1000 I/(m R) mm gives exact natural roll",
+TEST_CASE("follow (b > 0) gives forward roll, b = 1000 I/(m R) mm gives exact natural roll",
           "[cue_strike]") {
   const double phi = 250.0;
   const Ball follow = strike(0.0, 8.0, 0.0, phi, 2.0);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -189,7 +190,7 @@ TEST_CASE("runout: a bad line in a positions file is named by its number", "[eva
 }
 
 TEST_CASE(
-    "eval positions: every line parses back with a shot required; the stored file is "
+    "eval positions: every line parses back with a shot required, the stored file is "
     "reproducible",
     "[eval]") {
   const std::vector<rules::GameState> gen = cli::generatePositions(12, 3);
@@ -300,7 +301,7 @@ TEST_CASE("eval commands reject bad flags with a clear message", "[eval]") {
   CHECK(help.output.find("--clock") != std::string::npos);
 }
 
-TEST_CASE("lost turns are split by cause; without noise none is blamed on execution", "[eval]") {
+TEST_CASE("lost turns are split by cause, without noise none is blamed on execution", "[eval]") {
   cli::EvalOptions o = quiet("greedy", 16, 2);
   o.noise = 0.0;
   // The noise-free replay of a noise-free shot is the shot itself (deterministic physics), so it
@@ -316,4 +317,32 @@ TEST_CASE("lost turns are split by cause; without noise none is blamed on execut
   o.noise = 1.0;
   const cli::OffBreakResult full = cli::evalOffBreak(o);
   CHECK(full.loss_causes[static_cast<int>(cli::LossCause::kExecution)] > 0);
+}
+
+TEST_CASE("eval --lost-positions writes the lost turns' positions as a positions file", "[eval]") {
+  cli::EvalOptions o = quiet("greedy", 16, 2);
+  o.noise = 0.0;
+  const cli::OffBreakResult r = cli::evalOffBreak(o);
+  const int lost_executed = r.loss_causes[0] + r.loss_causes[1] + r.loss_causes[2];
+  REQUIRE(lost_executed > 0);
+  const std::vector<rules::GameState> all = cli::parsePositions(r.lost_positions, "lost");
+  // One "lost" entry per lost shot turn, and a "before lost" entry for each that had a kept
+  // shot of the same visit before it.
+  std::string lost_only;
+  int lost_lines = 0;
+  std::istringstream in(r.lost_positions);
+  for (std::string comment, state; std::getline(in, comment) && std::getline(in, state);) {
+    REQUIRE(comment.rfind("# game ", 0) == 0);
+    if (comment.find(": lost shot ") == std::string::npos) continue;
+    ++lost_lines;
+    lost_only += state + "\n";
+  }
+  CHECK(lost_lines == lost_executed);
+  CHECK(all.size() >= static_cast<std::size_t>(lost_lines));
+  // Without noise the physics and greedy's choice are deterministic, so each lost position loses
+  // the turn again when it is played from: no run-out, and the first shot of each is lost.
+  const cli::RunoutResult again = cli::evalRunout(o, cli::parsePositions(lost_only, "lost only"));
+  CHECK(again.positions == lost_lines);
+  CHECK(again.runouts.hits == 0);
+  CHECK(again.shots == lost_lines);
 }

@@ -105,7 +105,7 @@ TEST_CASE("http: exact routes beat prefixes, the longest prefix wins, unknown pa
   CHECK(bodyJson(missing)["error"].get<std::string>().find("/nothing/here") != std::string::npos);
 }
 
-TEST_CASE("http: keep-alive serves several requests on one connection; Connection: close ends it",
+TEST_CASE("http: keep-alive serves several requests on one connection, Connection: close ends it",
           "[http]") {
   http::HttpServer web(http::HttpOptions{});
   web.route("/a", echo("a"));
@@ -164,7 +164,7 @@ TEST_CASE("http: an oversized body gets 413 before it is read, a malformed reque
   CHECK(c.request(bhttp::verb::get, "/a").result_int() == 200);
 }
 
-TEST_CASE("http: handlers run off the I/O thread; a throwing handler answers 500", "[http]") {
+TEST_CASE("http: handlers run off the I/O thread, a throwing handler answers 500", "[http]") {
   http::HttpOptions o;
   o.handler_threads = 2;
   http::HttpServer web(o);
@@ -195,7 +195,7 @@ TEST_CASE("http: handlers run off the I/O thread; a throwing handler answers 500
   CHECK(slow.read().result_int() == 200);
 }
 
-TEST_CASE("http: clients vanishing mid-response or idling do not hurt the server; stop() is prompt",
+TEST_CASE("http: clients vanishing mid-response or idling do not hurt the server, stop() is prompt",
           "[http]") {
   http::HttpOptions o;
   o.read_timeout = std::chrono::milliseconds(300);
@@ -235,7 +235,7 @@ TEST_CASE("http: clients vanishing mid-response or idling do not hurt the server
   CHECK(ec);
 }
 
-TEST_CASE("http: connections beyond max_connections get 503; a freed slot serves again", "[http]") {
+TEST_CASE("http: connections beyond max_connections get 503, a freed slot serves again", "[http]") {
   http::HttpOptions o;
   o.max_connections = 2;
   http::HttpServer web(o);

@@ -60,7 +60,7 @@ TEST_CASE("classify: rolling vs sliding at the 1e-10 slip threshold", "[motion]"
   CHECK(diagonal.state == BallState::kRolling);
 }
 
-TEST_CASE("classify: spinning keeps tiny v and drops ωx, ωy; ωz threshold 1e-10", "[motion]") {
+TEST_CASE("classify: spinning keeps tiny v and drops ωx, ωy, ωz threshold 1e-10", "[motion]") {
   Ball spin = makeBall(BallState::kSliding, {0.5, 0.5}, {0.5e-10, 0.0}, {4.0, 5.0, 1.0e-10});
   classify(spin);
   CHECK(spin.state == BallState::kSpinning);

@@ -166,7 +166,7 @@ TEST_CASE("scenario generator produces a few hundred possible shots", "[properti
 }
 
 TEST_CASE(
-    "energy: motion, cushions, pockets and state changes never add kinetic energy; "
+    "energy: motion, cushions, pockets and state changes never add kinetic energy, "
     "ball collisions conserve momentum and change energy only by their friction terms",
     "[properties]") {
   // Energy per unit mass, E = ½|v|² + ⅕R²|ω|² (I = 2/5 m R², the inertia the §4 equations use;

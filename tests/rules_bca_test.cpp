@@ -116,25 +116,24 @@ TEST_CASE("B7 the group comes from the first legally pocketed ball", "[rules][bc
 TEST_CASE("B8-B11 explicit safety call (ball 16) and call validation", "[rules][bca]") {
   SECTION("B8 a safety that drops an own ball: no foul, the turn passes, balls stay down") {
     GameState b = closedSolids({2, 3, 8, 9});
-    const auto v =
-        play(b, call(physics::kUnknownBall, Pocket::kUnknown), Shot().hit(0, 2).pocket(2, Pocket::kW),
-             kBca);
+    const auto v = play(b, call(physics::kUnknownBall, Pocket::kUnknown),
+                        Shot().hit(0, 2).pocket(2, Pocket::kW), kBca);
     CHECK_FALSE(v.foul);
     CHECK(v.result == ShotResult::kOkLostTurn);
     CHECK(physics::isPocketed(b.table.find(2)->state));
   }
   SECTION("B9 the same shot with no rail: FastFiz's no-rail foul, bca's pocketed ball suffices") {
     GameState f = closedSolids({2, 3, 8, 9});
-    CHECK(play(f, call(physics::kUnknownBall, Pocket::kUnknown), Shot().hit(0, 2).pocket(2, Pocket::kW),
-               kFf)
+    CHECK(play(f, call(physics::kUnknownBall, Pocket::kUnknown),
+               Shot().hit(0, 2).pocket(2, Pocket::kW), kFf)
               .foul);
   }
   SECTION("B10 calls that can never be legal are rejected by bca, accepted by FastFiz") {
     const GameState s = closedSolids({2, 3, 8, 9});
-    const rules::GameShot calls[] = {call(9, Pocket::kSW),                 // opponent's ball
-                                     call(8, Pocket::kSW),                 // 8 before clearing
-                                     call(5, Pocket::kSW),                 // already pocketed
-                                     call(2, Pocket::kUnknown),            // no pocket
+    const rules::GameShot calls[] = {call(9, Pocket::kSW),                   // opponent's ball
+                                     call(8, Pocket::kSW),                   // 8 before clearing
+                                     call(5, Pocket::kSW),                   // already pocketed
+                                     call(2, Pocket::kUnknown),              // no pocket
                                      call(physics::kCueBall, Pocket::kSW)};  // the cue ball
     for (const auto& g : calls) {
       CHECK(prepared(s, g, kFf) == ShotResult::kOk);

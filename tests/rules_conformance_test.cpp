@@ -6,7 +6,8 @@
 
 #include "cli/conform.h"
 
-TEST_CASE("rules.json conforms to FastFiz 0.2, rules-only and with the physics", "[rules][conformance]") {
+TEST_CASE("rules.json conforms to FastFiz 0.2, rules-only and with the physics",
+          "[rules][conformance]") {
   const auto report = ghostball::cli::conformFile(GHOSTBALL_FIXTURES_DIR "/rules.json");
   ghostball::cli::printReport(std::cout, report, 20);
   REQUIRE(report.total == 492);

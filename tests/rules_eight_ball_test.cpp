@@ -40,7 +40,8 @@ TEST_CASE("8-ball predicates follow the turn type", "[rules][eightball]") {
   }
 }
 
-TEST_CASE("side switch truncates the outgoing clock and flips the player flags", "[rules][eightball]") {
+TEST_CASE("side switch truncates the outgoing clock and flips the player flags",
+          "[rules][eightball]") {
   GameState s;
   s.time_left = 57.9;
   s.time_left_opp = 12.25;
@@ -87,8 +88,8 @@ TEST_CASE("re-rack is deterministic for a seed", "[rules][eightball]") {
   const physics::TableState ideal = physics::idealEightBallRack();
   const physics::TableState t = rerack(11);
   for (int k = 0; k < 16; ++k) {
-    CHECK(std::hypot(t.balls[k].pos.x - ideal.balls[k].pos.x, t.balls[k].pos.y - ideal.balls[k].pos.y) <
-          1e-5);
+    CHECK(std::hypot(t.balls[k].pos.x - ideal.balls[k].pos.x,
+                     t.balls[k].pos.y - ideal.balls[k].pos.y) < 1e-5);
   }
 }
 
@@ -111,7 +112,8 @@ TEST_CASE("the 8 is spotted on the foot spot, or behind the ball there", "[rules
   CHECK(t.find(8)->pos.y == Approx(physics::kFootSpotY - 2 * physics::kBallRadius).margin(1e-12));
 }
 
-TEST_CASE("time is charged first, even for decisions; a negative clock is a timeout", "[rules][eightball]") {
+TEST_CASE("time is charged first, even for decisions, a negative clock is a timeout",
+          "[rules][eightball]") {
   physics::Rng rng(1);
   GameState s;
   s.turn_type = TurnType::kEightBallFoulOnBreak;
@@ -119,14 +121,16 @@ TEST_CASE("time is charged first, even for decisions; a negative clock is a time
   rules::GameShot shot;
   shot.decision = rules::Decision::kNineBallPushOut;  // invalid here
   shot.time_spent = 4.5;
-  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result == ShotResult::kBadParams);
+  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result ==
+        ShotResult::kBadParams);
   CHECK(s.time_left == 5.5);
   shot.time_spent = 6.0;
   CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result == ShotResult::kTimeout);
   CHECK(s.time_left == -0.5);
   // No limit: nothing is charged.
   s.time_left = 0.0;
-  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result == ShotResult::kBadParams);
+  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result ==
+        ShotResult::kBadParams);
   CHECK(s.time_left == 0.0);
 }
 
@@ -137,7 +141,8 @@ TEST_CASE("concession hands the opponent the win", "[rules][eightball]") {
   s.cur_player_started = true;
   rules::GameShot shot;
   shot.decision = rules::Decision::kConcede;
-  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result == ShotResult::kOkLostTurn);
+  CHECK(rules::prepareShot(s, shot, rules::Ruleset::kFastFiz, rng).result ==
+        ShotResult::kOkLostTurn);
   CHECK(s.turn_type == TurnType::kWin);
   CHECK_FALSE(s.cur_player_started);
 }
@@ -146,7 +151,8 @@ TEST_CASE("a shot on a won game is FastFiz's 'No case' error", "[rules][eightbal
   physics::Rng rng(1);
   GameState s;
   s.turn_type = TurnType::kWin;
-  const rules::ShotReport r = rules::prepareShot(s, call(1, Pocket::kSW), rules::Ruleset::kFastFiz, rng);
+  const rules::ShotReport r =
+      rules::prepareShot(s, call(1, Pocket::kSW), rules::Ruleset::kFastFiz, rng);
   CHECK(r.error == rules::RulesError::kNoCase);
   CHECK_FALSE(r.needs_physics);
 }
@@ -190,7 +196,8 @@ TEST_CASE("FastFiz quirks of §10.4 / §16", "[rules][eightball]") {
   s.solids = true;
   s.table = table({8, 9, 10});  // solids cleared
   SECTION("the 8 in an uncalled pocket still wins (with a rail after contact)") {
-    const rules::Verdict v = play(s, call(8, Pocket::kSW), Shot().hit(0, 8).rail(8).pocket(8, Pocket::kNE));
+    const rules::Verdict v =
+        play(s, call(8, Pocket::kSW), Shot().hit(0, 8).rail(8).pocket(8, Pocket::kNE));
     CHECK(v.result == ShotResult::kOk);
     CHECK(s.turn_type == TurnType::kWin);
     CHECK(s.cur_player_started);  // the shooter is the winner
@@ -204,8 +211,8 @@ TEST_CASE("FastFiz quirks of §10.4 / §16", "[rules][eightball]") {
   SECTION("open table: the group comes from the called ball") {
     s.open_table = true;
     s.table = table({2, 3, 8, 9, 10});
-    const rules::Verdict v =
-        play(s, call(3, Pocket::kSW), Shot().hit(0, 9).pocket(10, Pocket::kNE).pocket(3, Pocket::kSW));
+    const rules::Verdict v = play(s, call(3, Pocket::kSW),
+                                  Shot().hit(0, 9).pocket(10, Pocket::kNE).pocket(3, Pocket::kSW));
     CHECK(v.result == ShotResult::kOk);
     CHECK_FALSE(s.open_table);
     CHECK(s.solids);

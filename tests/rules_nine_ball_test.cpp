@@ -93,8 +93,7 @@ TEST_CASE("9-ball break", "[rules][nineball]") {
   }
   SECTION("N3 three object-ball rails (cue rails do not count), nothing down: foul") {
     GameState s = nineBall(TurnType::kBreak, kAll);
-    const auto v =
-        play(s, breakShot(), Shot().hit(0, 1).rail(0).rail(0).rail(2).rail(3).rail(4));
+    const auto v = play(s, breakShot(), Shot().hit(0, 1).rail(0).rail(0).rail(2).rail(3).rail(4));
     CHECK(v.foul);
     CHECK(v.result == ShotResult::kOkLostTurn);
     CHECK(s.turn_type == TurnType::kBallInHand);
@@ -220,13 +219,14 @@ TEST_CASE("9-ball push-out", "[rules][nineball]") {
     CHECK(keep.turn_type == TurnType::kNormal);
     CHECK_FALSE(keep.cur_player_started);
     GameState back = s;
-    CHECK(rules::prepareShot(back, decision(Decision::kNineBallPushOut), rules::Ruleset::kFastFiz, rng)
+    CHECK(rules::prepareShot(back, decision(Decision::kNineBallPushOut), rules::Ruleset::kFastFiz,
+                             rng)
               .result == ShotResult::kOkLostTurn);
     CHECK(back.turn_type == TurnType::kNormal);
     CHECK(back.cur_player_started);
     GameState bad = s;
-    CHECK(rules::prepareShot(bad, decision(Decision::kRerack), rules::Ruleset::kFastFiz, rng).result ==
-          ShotResult::kBadParams);
+    CHECK(rules::prepareShot(bad, decision(Decision::kRerack), rules::Ruleset::kFastFiz, rng)
+              .result == ShotResult::kBadParams);
     CHECK(bad.turn_type == TurnType::kNineBallPushOut);
   }
 }

@@ -265,7 +265,7 @@ TEST_CASE("server: long poll, your_turn, concession ends the game", "[server][tc
   CHECK(late.error().code == ErrorCode::kTerminalState);
 }
 
-TEST_CASE("server: a client that never answers loses on time; others keep playing",
+TEST_CASE("server: a client that never answers loses on time, others keep playing",
           "[server][tcp]") {
   TestServer ts("timeout");
   IoThread io;

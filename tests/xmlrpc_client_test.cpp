@@ -104,7 +104,7 @@ std::vector<std::string> agentArgs(int port) {
 
 TEST_CASE(
     "xmlrpc client: faults are survived, a refused shot is resubmitted 10 times, then "
-    "conceded; a refused concession ends the agent",
+    "conceded, a refused concession ends the agent",
     "[xmlrpc][client]") {
   ScriptedServer server;
   const auto d = tempDir("client");

@@ -18,6 +18,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("lambda_d", p.lambda_d);
   f("lambda_e", p.lambda_e);
   f("lambda_f", p.lambda_f);
+  f("lambda_eight", p.lambda_eight);
   f("value_keep_turn", p.value_keep_turn);
   f("value_win", p.value_win);
   f("value_loss", p.value_loss);

@@ -19,6 +19,10 @@ struct PlannerParams {
   double lambda_d = 4.0;   // D: the shooter's balls' average difficulty, inverted
   double lambda_e = 2.0;   // E: the opponent's balls' average difficulty
   double lambda_f = 3.0;   // F: difficulty removed from the moved (not pocketed) balls
+  // G (ours, 8-ball): the 8's openness, 1 − its difficulty, when the shooter keeps the turn. The
+  // 8 is every run-out's last ball; a depth-1 rating that ignores it pots the group and is left
+  // with the 8 buried in the break's cluster (all 16 no-noise off-break losses of c6c3b1a).
+  double lambda_eight = 15.0;
   // What a sample's outcome is worth before the terms (ours: the thesis rates a failing sample
   // 0; these put a turn kept well above a turn lost, and a foul below it).
   double value_keep_turn = 30.0;

@@ -140,6 +140,7 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   const shots::Obstacles obstacles = shots::obstaclesOf(post);
   // D, E, F over the balls still on the table; C over the pocketed ones.
   double own_sum = 0.0, opp_sum = 0.0, moved = 0.0, pocketed = 0.0;
+  double eight_open = 0.0;  // term G
   int own_n = 0, opp_n = 0;
   for (const Ball& b : post) {
     if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
@@ -148,14 +149,18 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
       continue;
     }
     const double d = difficulty(post, obstacles, b);
-    const bool mine = (own & shots::ballBit(b.id)) != 0;
-    if (mine) {
+    const bool eight = game_ == rules::GameType::kEightBall && b.id == physics::kEightBall;
+    if (eight) eight_open = 1.0 - d;
+    const bool target = (own & shots::ballBit(b.id)) != 0;
+    if (target) {
       own_sum += d;
       ++own_n;
     } else if ((opp & shots::ballBit(b.id)) != 0) {
       opp_sum += d;
       ++opp_n;
     }
+    // The 8 is the shooter's last ball whoever's group is left: opening it is the shooter's gain.
+    const bool mine = target || eight;
     if (norm(b.pos - before_pos_[b.id]) > 1e-6)
       moved += mine ? before_[b.id] - d : d - before_[b.id];
   }
@@ -169,7 +174,8 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   out.kept = true;
   const double term_a = cue_in_play ? position(post, out.cue_rest, own, scratch) : 0.0;
   out.value = p.value_keep_turn + p.lambda_a * term_a + p.lambda_c * pocketed +
-              p.lambda_d * term_d + p.lambda_e * term_e + p.lambda_f * moved;
+              p.lambda_d * term_d + p.lambda_e * term_e + p.lambda_f * moved +
+              p.lambda_eight * eight_open;
   return out;
 }
 
