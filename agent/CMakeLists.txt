@@ -27,6 +27,7 @@ add_library(ghostball_agent
   planner/worker_pool.cpp
   planner/rating.cpp
   planner/aiming.cpp
+  planner/position_speed.cpp
   planner/safety.cpp
   planner/placement.cpp
   planner/selection.cpp

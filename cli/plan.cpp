@@ -52,6 +52,8 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
                    {"candidates", plan.candidates},
                    {"naive_failed", plan.naive_failed},
                    {"repaired", plan.repaired},
+                   {"position_variants", plan.position_variants},
+                   {"position", plan.position},
                    {"total_samples", plan.total_samples},
                    {"deadline_hit", plan.deadline_hit},
                    {"seconds", plan.seconds}};

@@ -27,6 +27,7 @@ add_executable(ghostball_tests
   agent_shots_test.cpp
   agent_position_test.cpp
   eval_test.cpp
+  agent_position_play_test.cpp
   agent_inverse_test.cpp
   agent_zones_test.cpp
   agent_planner_test.cpp

@@ -29,6 +29,7 @@ struct Variant {
   int placement = 0;     // index of the placed state it is played from
   int candidate = -1;    // step-tree shot index within its placement; −1 for a safety
   bool safety = false;
+  bool position = false;    // its V0 stops the cue ball in a crossing zone (position_speed.h)
   bool naive_ok = false;    // the geometric φ pocketed without repair
   double window_deg = 0.0;  // width of the φ window that pockets (noiseless)
   double prior = 0.0;       // the noiseless outcome's value, shrunk for narrow windows

@@ -8,6 +8,7 @@
 #include "agent/planner/aiming.h"
 #include "agent/planner/break_choice.h"
 #include "agent/planner/placement.h"
+#include "agent/planner/position_speed.h"
 #include "agent/planner/safety.h"
 #include "agent/planner/selection.h"
 #include "agent/planner/time_budget.h"
@@ -174,6 +175,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const PlannerParams& P = params_;
   const std::uint32_t targets = targetMask(state);
   const bool placing = rules::isPositionRequired(state);
+  const bool game_is_eight = state.game_type == rules::GameType::kEightBall;
 
   // The states to shoot from: the table as it is, or one per ball-in-hand spot.
   std::vector<rules::GameState> placed;
@@ -251,6 +253,53 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     aimed[static_cast<std::size_t>(t)] = std::move(v);
   });
 
+  // Position play (listing 3.1): per candidate and (a, b), V0 that stops the cue ball in the
+  // crossing zones of its path, against the shape zones of the balls left for the shooter.
+  std::vector<PositionVariants> positioned;
+  if (P.position_targets > 0 && !expired(deadline)) {
+    const std::uint32_t eight = game_is_eight ? shots::ballBit(physics::kEightBall) : 0u;
+    std::vector<position::ShapeZones> zones(placed.size());
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      position::ShapeZoneOptions zo;
+      zo.pocketable = targets | eight;
+      zones[i].compute(placed[i].table, zo);
+    }
+    struct PositionTask {
+      int placement, candidate;
+      double a_mm, b_mm;
+    };
+    std::vector<PositionTask> ptasks;
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      for (std::size_t c = 0; c < candidates[i].size(); ++c) {
+        for (const double a : P.sides) {
+          for (const double b : P.spins) {
+            ptasks.push_back({static_cast<int>(i), static_cast<int>(c),
+                              a * physics::kBallRadius * 1000.0,
+                              b * physics::kBallRadius * 1000.0});
+          }
+        }
+      }
+    }
+    positioned.resize(ptasks.size());
+    pool_.run(static_cast<int>(ptasks.size()), [&](int t, int worker) {
+      if (expired(deadline)) return;
+      const PositionTask& task = ptasks[static_cast<std::size_t>(t)];
+      const shots::Shot& c = candidates[static_cast<std::size_t>(task.placement)]
+                                       [static_cast<std::size_t>(task.candidate)];
+      PositionInput in;
+      in.aim.placed = &placed[static_cast<std::size_t>(task.placement)];
+      in.aim.placement = task.placement;
+      in.aim.evaluator = &evaluator;
+      in.aim.sigma_phi_deg = noise.sigma.phi;
+      in.zones = &zones[static_cast<std::size_t>(task.placement)];
+      // The 8's zones count only when the shot pockets the shooter's last group ball.
+      const bool last_ball = std::popcount(targets) == 1 && c.ball != physics::kEightBall;
+      in.exclude = last_ball ? 0u : eight;
+      positioned[static_cast<std::size_t>(t)] = positionVariants(
+          in, c, task.candidate, task.a_mm, task.b_mm, scratch_[static_cast<std::size_t>(worker)]);
+    });
+  }
+
   Plan p;
   p.place_cue = placing;
   p.candidates = total_candidates;
@@ -261,6 +310,13 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
       if (aimed[t]) ++p.repaired;
     }
     if (aimed[t]) variants.push_back(*aimed[t]);
+  }
+  for (const PositionVariants& pv : positioned) {
+    for (const std::optional<Variant>& v : pv.variants) {
+      if (!v) continue;
+      variants.push_back(*v);
+      ++p.position_variants;
+    }
   }
   std::stable_sort(variants.begin(), variants.end(),
                    [](const Variant& a, const Variant& b) { return a.prior > b.prior; });
@@ -298,6 +354,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
   p.shot = best.shot;
   p.kind = best.safety ? "safety" : "pot";
+  p.position = best.position;
   p.value = st.samples > 0 ? st.mean : best.prior;
   p.success = st.success;
   p.foul = st.foul;

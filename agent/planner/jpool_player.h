@@ -21,16 +21,18 @@ namespace ghostball::agent::planner {
 // The planner's answer and its own estimate of it.
 struct Plan {
   rules::GameShot shot;
-  std::string kind;        // "pot", "safety", "break", "decision", "fallback", "concede"
-  bool place_cue = false;  // cue_x, cue_y are a placement
-  double value = 0.0;      // mean sample value (rating.h units)
-  double success = 0.0;    // estimated chance the shooter keeps the turn (or wins)
-  double foul = 0.0;       // estimated chance of a foul
-  int samples = 0;         // samples behind the estimate
-  int variants = 0;        // variants that entered the selection
-  int candidates = 0;      // step-tree shots aimed
-  int naive_failed = 0;    // aimed (candidate, a, b, V0) whose geometric φ did not pot
-  int repaired = 0;        // of those, repaired by the φ scan
+  std::string kind;           // "pot", "safety", "break", "decision", "fallback", "concede"
+  bool place_cue = false;     // cue_x, cue_y are a placement
+  double value = 0.0;         // mean sample value (rating.h units)
+  double success = 0.0;       // estimated chance the shooter keeps the turn (or wins)
+  double foul = 0.0;          // estimated chance of a foul
+  int samples = 0;            // samples behind the estimate
+  int variants = 0;           // variants that entered the selection
+  int candidates = 0;         // step-tree shots aimed
+  int naive_failed = 0;       // aimed (candidate, a, b, V0) whose geometric φ did not pot
+  int repaired = 0;           // of those, repaired by the φ scan
+  int position_variants = 0;  // variants whose V0 stops the cue ball in a crossing zone
+  bool position = false;      // the chosen shot is one of them
   long total_samples = 0;
   bool deadline_hit = false;
   double seconds = 0.0;  // wall time of the decision

@@ -35,6 +35,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("spins", p.spins);
   f("sides", p.sides);
   f("theta_deg", p.theta_deg);
+  f("position_targets", p.position_targets);
+  f("position_probe_speed", p.position_probe_speed);
   f("samples_first_round", p.samples_first_round);
   f("samples_total", p.samples_total);
   f("max_variants", p.max_variants);
@@ -94,6 +96,10 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");
   need(p.shots_per_ball > 0.0, "shots_per_ball", "must be positive");
   need(p.theta_deg >= 0.0 && p.theta_deg < 90.0, "theta_deg", "must be in [0, 90)");
+  need(p.position_targets >= 0 && p.position_targets <= kMaxPositionTargets, "position_targets",
+       "must be 0..3");
+  need(p.position_probe_speed > 0.0 && p.position_probe_speed <= 10.0, "position_probe_speed",
+       "must be in (0, 10] m/s");
   for (double v : p.speeds) need(v > 0.0 && v <= 10.0, "speeds", "each in (0, 10] m/s");
   for (double b : p.spins) need(b >= -0.9 && b <= 0.9, "spins", "each in [-0.9, 0.9] radii");
   for (double a : p.sides) need(a >= -0.9 && a <= 0.9, "sides", "each in [-0.9, 0.9] radii");

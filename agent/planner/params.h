@@ -11,6 +11,9 @@
 
 namespace ghostball::agent::planner {
 
+// The most position variants per aimed (candidate, a, b) (position_speed.h).
+inline constexpr int kMaxPositionTargets = 3;
+
 struct PlannerParams {
   // --- Rating (thesis §4.3, eq. 4.2–4.3): the weights of the six terms A–F. ---
   double lambda_a = 16.0;  // A: the shooter's position (easiest next direct shot), in [0, 1]
@@ -45,6 +48,11 @@ struct PlannerParams {
   std::vector<double> spins{-0.5, 0.0, 0.5};       // b in ball radii (draw < 0 < follow)
   std::vector<double> sides{0.0};                  // a in ball radii
   double theta_deg = 5.0;  // lowest cue elevation tried (raised until legal)
+  // Position play (position_speed.h, listing 3.1): per aimed (candidate, a, b), up to this many
+  // extra variants whose V0 stops the cue ball in the best crossing zones of the path of the same
+  // shot played at position_probe_speed (m/s). 0: the speed grid only.
+  int position_targets = 2;
+  double position_probe_speed = 4.5;
 
   // --- Selection (§4.1–4.2): successive halving over the aimed variants. ---
   int samples_first_round = 8;  // per variant in the first round

@@ -1,9 +1,10 @@
 // Ball-in-hand placement (issue 8 item 5, thesis §4.4.2): candidate spots for the cue ball, from
 // which the planner generates and samples shots like any other (so a spot is chosen for the
-// whole outcome, not only for one easy shot). The thesis uses its shape zones here; until
-// agent/position's shape zones exist, the spots are the lines behind each target ball to each
-// pocket (straight and slightly cut, at three distances) ranked by the pixel rating of the
-// easiest direct shot from there (§2.3.1), plus a coarse grid when those lines give nothing.
+// whole outcome, not only for one easy shot). Half the spots are the thesis's: the best points of
+// the shape zones (agent/position/shape_zones.h), one per (ball, pocket) way, best rated first;
+// the others are points on the lines behind each target ball to each pocket (straight and
+// slightly cut, at three distances) and a coarse grid, ranked by the pixel rating of the
+// easiest direct shot from there (§2.3.1), so a table with no zone still gets spots.
 #pragma once
 
 #include <cstdint>

@@ -11,7 +11,10 @@
 #include <cstdint>
 
 #include "agent/planner/params.h"
+#include "agent/position/crossing_zones.h"
+#include "agent/position/cue_path.h"
 #include "agent/position/pixel_rating.h"
+#include "agent/position/shape_zones.h"
 #include "agent/shots/geometry.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
@@ -25,6 +28,11 @@ struct Scratch {
   physics::Simulator sim;
   position::PixelRater rater;
   physics::Rng rng{1};
+  // Position play (position_speed.h): the strong probe's log and cue path, its crossing zones.
+  physics::EventLog log;
+  position::CuePath path;
+  position::CrossingZones crossings;
+  position::ShapeZones zones;  // ball-in-hand placement (placement.h)
 };
 
 // What happened in one simulated outcome.
