@@ -11,6 +11,7 @@ add_library(ghostball_agent
   local_game.cpp
   shots/geometry.cpp
   shots/step_tree.cpp
+  position/pocket_ways.cpp
   position/pixel_rating.cpp
   position/convex_polygon.cpp
   position/shape_zones.cpp

@@ -9,7 +9,6 @@ namespace ghostball::agent::position {
 namespace {
 
 using physics::kBallRadius;
-using physics::kCueBall;
 using shots::ballBit;
 
 constexpr double R = kBallRadius;
@@ -49,31 +48,15 @@ float PixelGrid::maxMargin() const {
 void PixelRater::reset(const physics::TableState& table, const PixelOptions& options) {
   options_ = options;
   cos_max_cut_ = std::cos(physics::degreesToRadians(options.max_cut_deg));
-  obstacles_ = {};
-  for (const physics::Ball& b : table) {
-    if (!physics::isInPlay(b.state) || b.id == kCueBall) continue;
-    const auto k = static_cast<std::size_t>(obstacles_.count);
-    obstacles_.pos[k] = b.pos;
-    obstacles_.id[k] = b.id;
-    ++obstacles_.count;
-  }
+  obstacles_ = objectBalls(table);
+  directPocketWays(obstacles_, options.pocketable,
+                   physics::degreesToRadians(options.min_margin_deg), direct_);
   ways_.clear();
-  const double min_width = physics::degreesToRadians(options.min_margin_deg);
-  for (int i = 0; i < obstacles_.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const BallId b = obstacles_.id[k];
-    if ((options.pocketable & ballBit(b)) == 0) continue;
-    const Vec2 pos = obstacles_.pos[k];
-    for (const shots::PocketMouth& m : shots::pocketMouths()) {
-      // As ShotGenerator with `direct`: no cushion assist.
-      const auto w = shots::pocketWindow(pos, m.pocket, obstacles_, ballBit(b), min_width, false);
-      if (!w) continue;
-      Way way{
-          b, m.pocket, pos, *w, {}, {}, shots::unitVector(w->right), shots::unitVector(w->left())};
-      way.ghost_first = pos - way.dir_first * (2.0 * R);
-      way.ghost_second = pos - way.dir_second * (2.0 * R);
-      ways_.push_back(way);
-    }
+  for (const PocketWay& d : direct_) {
+    Way way{d, {}, {}, shots::unitVector(d.window.right), shots::unitVector(d.window.left())};
+    way.ghost_first = d.pos - way.dir_first * (2.0 * R);
+    way.ghost_second = d.pos - way.dir_second * (2.0 * R);
+    ways_.push_back(way);
   }
   // std::sort with a full tie-break rather than std::stable_sort, which allocates a buffer on
   // every call: reset() runs once per Monte-Carlo sample in the planner.

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "agent/position/pocket_ways.h"
 #include "agent/shots/geometry.h"
 #include "physics/table_state.h"
 
@@ -65,17 +66,14 @@ class PixelRater {
   void rateGrid(PixelGrid& grid) const;
 
  private:
-  struct Way {
-    BallId ball;
-    Pocket pocket;
-    Vec2 pos;
-    shots::AngleWindow window;
+  struct Way : PocketWay {
     Vec2 ghost_first, ghost_second;  // the ghost balls at the window's edges
     Vec2 dir_first, dir_second;      // the object ball's directions there
   };
   PixelOptions options_;
-  shots::Obstacles obstacles_;  // without the cue ball
-  std::vector<Way> ways_;       // widest pocket window first
+  shots::Obstacles obstacles_;     // without the cue ball
+  std::vector<PocketWay> direct_;  // scratch: the ways in table order
+  std::vector<Way> ways_;          // widest pocket window first
   double cos_max_cut_ = 0.0;
 };
 

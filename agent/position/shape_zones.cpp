@@ -6,7 +6,6 @@
 namespace ghostball::agent::position {
 namespace {
 
-using physics::kCueBall;
 using shots::ballBit;
 
 constexpr double R = physics::kBallRadius;
@@ -122,34 +121,14 @@ const ConvexPolygon& playableArea() {
 
 void ShapeZones::compute(const physics::TableState& table, const ShapeZoneOptions& options) {
   options_ = options;
-  obstacles_ = {};
-  for (const physics::Ball& b : table) {
-    if (!physics::isInPlay(b.state) || b.id == kCueBall) continue;
-    const auto k = static_cast<std::size_t>(obstacles_.count);
-    obstacles_.pos[k] = b.pos;
-    obstacles_.id[k] = b.id;
-    ++obstacles_.count;
-  }
-  ways_.clear();
+  obstacles_ = objectBalls(table);
   zones_.clear();
-  const double min_width = physics::degreesToRadians(options.min_window_deg);
-  for (int i = 0; i < obstacles_.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const BallId b = obstacles_.id[k];
-    if ((options.pocketable & ballBit(b)) == 0) continue;
-    for (const shots::PocketMouth& m : shots::pocketMouths()) {
-      // "it is checked if the path for the ball into the pocket is clear" (§2.3.2): a direct
-      // way, no cushion assist, as the pixelwise rating.
-      const auto w = shots::pocketWindow(obstacles_.pos[k], m.pocket, obstacles_, ballBit(b),
-                                         min_width, false);
-      if (!w) continue;
-      ways_.push_back({b, m.pocket, obstacles_.pos[k], *w});
-    }
-  }
-  for (const Way& way : ways_) addZones(way);
+  directPocketWays(obstacles_, options.pocketable,
+                   physics::degreesToRadians(options.min_window_deg), ways_);
+  for (const PocketWay& way : ways_) addZones(way);
 }
 
-void ShapeZones::addZones(const Way& way) {
+void ShapeZones::addZones(const PocketWay& way) {
   const Vec2 dir = shots::unitVector(way.window.aim());  // the object ball's, to the pocket
   const Vec2 ghost = way.pos - dir * (2.0 * R);
   const double back = shots::angleOf(dir * -1.0);
@@ -240,25 +219,25 @@ void ShapeZones::addZones(const Way& way) {
   }
 }
 
-double ShapeZones::marginWay(const Way& way, Vec2 cue) const {
+double ShapeZones::marginWay(const PocketWay& way, Vec2 cue) const {
   const auto s = shots::strikeWindow(cue, way.pos, way.window, obstacles_, ballBit(way.ball),
                                      physics::degreesToRadians(options_.max_cut_deg));
   return s ? s->cue.marginDegrees() : 0.0;
 }
 
-double ShapeZones::rateWay(const Way& way, Vec2 cue) const {
+double ShapeZones::rateWay(const PocketWay& way, Vec2 cue) const {
   return marginRating(marginWay(way, cue), options_.aim_sigma_deg);
 }
 
-const ShapeZones::Way* ShapeZones::findWay(BallId ball, Pocket pocket) const {
-  for (const Way& w : ways_) {
+const PocketWay* ShapeZones::findWay(BallId ball, Pocket pocket) const {
+  for (const PocketWay& w : ways_) {
     if (w.ball == ball && w.pocket == pocket) return &w;
   }
   return nullptr;
 }
 
 double ShapeZones::pointRating(BallId ball, Pocket pocket, Vec2 cue) const {
-  const Way* w = findWay(ball, pocket);
+  const PocketWay* w = findWay(ball, pocket);
   return w ? rateWay(*w, cue) : 0.0;
 }
 
@@ -291,7 +270,7 @@ std::optional<Placement> ShapeZones::placement(std::uint32_t exclude) const {
   }
   if (best < 0) return std::nullopt;
   const ShapeZone& z = zones_[static_cast<std::size_t>(best)];
-  const Way* way = findWay(z.ball, z.pocket);
+  const PocketWay* way = findWay(z.ball, z.pocket);
   if (way == nullptr) return std::nullopt;  // every zone comes from a way
   // Half-way to a corner is strictly inside the (convex) zone: a real ball can be put there.
   // Compared by margin, which keeps growing where the rating has saturated.

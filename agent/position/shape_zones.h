@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "agent/position/convex_polygon.h"
+#include "agent/position/pocket_ways.h"
 #include "agent/shots/geometry.h"
 #include "physics/constants.h"
 #include "physics/table_state.h"
@@ -103,20 +104,14 @@ class ShapeZones {
   double pointRating(BallId ball, Pocket pocket, Vec2 cue) const;
 
  private:
-  struct Way {
-    BallId ball;
-    Pocket pocket;
-    Vec2 pos;
-    shots::AngleWindow window;
-  };
-  const Way* findWay(BallId ball, Pocket pocket) const;
-  double marginWay(const Way& way, Vec2 cue) const;  // deg, 0 when closed
-  double rateWay(const Way& way, Vec2 cue) const;
-  void addZones(const Way& way);
+  const PocketWay* findWay(BallId ball, Pocket pocket) const;
+  double marginWay(const PocketWay& way, Vec2 cue) const;  // deg, 0 when closed
+  double rateWay(const PocketWay& way, Vec2 cue) const;
+  void addZones(const PocketWay& way);
 
   ShapeZoneOptions options_;
   shots::Obstacles obstacles_;  // without the cue ball
-  std::vector<Way> ways_;
+  std::vector<PocketWay> ways_;
   std::vector<ShapeZone> zones_;
   std::vector<ConvexPolygon> pieces_, next_pieces_;  // scratch
 };

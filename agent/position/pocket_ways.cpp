@@ -1,0 +1,34 @@
+#include "agent/position/pocket_ways.h"
+
+namespace ghostball::agent::position {
+
+shots::Obstacles objectBalls(const physics::TableState& table) {
+  shots::Obstacles o;
+  for (const physics::Ball& b : table) {
+    if (!physics::isInPlay(b.state) || b.id == physics::kCueBall) continue;
+    const auto k = static_cast<std::size_t>(o.count);
+    o.pos[k] = b.pos;
+    o.id[k] = b.id;
+    ++o.count;
+  }
+  return o;
+}
+
+void directPocketWays(const shots::Obstacles& obstacles, std::uint32_t pocketable,
+                      double min_width_rad, std::vector<PocketWay>& ways) {
+  ways.clear();
+  for (int i = 0; i < obstacles.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const physics::BallId b = obstacles.id[k];
+    if ((pocketable & shots::ballBit(b)) == 0) continue;
+    for (const shots::PocketMouth& m : shots::pocketMouths()) {
+      // "it is checked if the path for the ball into the pocket is clear" (§2.3.2): a direct
+      // way, no cushion assist, as ShotGenerator's `direct` shots.
+      const auto w = shots::pocketWindow(obstacles.pos[k], m.pocket, obstacles, shots::ballBit(b),
+                                         min_width_rad, false);
+      if (w) ways.push_back({b, m.pocket, obstacles.pos[k], *w});
+    }
+  }
+}
+
+}  // namespace ghostball::agent::position
