@@ -1,15 +1,16 @@
 # cli: the `ghostball` tools executable, over a small library the tests use too.
 add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp
   analyze.cpp plan.cpp eval_runner.cpp eval_report.cpp eval_offbreak.cpp eval_match.cpp
-  eval_runout.cpp eval_positions.cpp eval_break.cpp)
+  eval_runout.cpp eval_positions.cpp eval_break.cpp table_svg.cpp)
 target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   nlohmann_json::nlohmann_json
   PRIVATE ghostball_warnings)
 
 # `ghostball render` (issue 6): SVG pictures of positions and recorded shots; it re-simulates
-# shots with the viewer's replay code and reads the server's records.
-add_library(ghostball_render table_svg.cpp render.cpp)
+# shots with the viewer's replay code and reads the server's records. Its SVG writer
+# (table_svg.cpp) is in ghostball_tools, where `ghostball analyze` draws with it too.
+add_library(ghostball_render render.cpp)
 target_include_directories(ghostball_render PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_viewer CLI11::CLI11
   PRIVATE ghostball_warnings)

@@ -45,10 +45,10 @@ rules::GameState loadGameState(const std::string& text_or_path);
 // The balls the player to move may pocket and strike first (agent::legalTargets) as a mask.
 std::uint32_t playerMask(const rules::GameState& state);
 
-// The SVG document: the table, a circle per ball in play (and no other circles), the paths of
-// the first `paths` shots of `gen` and `grid` as a heat map (darker: an easier shot); the shape
-// zones tinted by rating with a ball→pocket tag per zone group, the cue path and its crossing
-// zones when `layers` has them.
+// The SVG document (cli/table_svg.h): the table, a <g class="ball"> per ball in play (the only
+// circles), the paths of the first `paths` shots of `gen` and `grid` as a heat map (darker: an
+// easier shot); the shape zones tinted by rating with a ball→pocket tag per zone group, the cue
+// path and its crossing zones when `layers` has them.
 std::string analyzeSvg(const rules::GameState& state, const agent::shots::ShotGenerator& gen,
                        int paths, const agent::position::PixelGrid& grid,
                        const SvgLayers& layers = {});

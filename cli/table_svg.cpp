@@ -113,21 +113,86 @@ void TableSvg::heatMap(const agent::position::PixelGrid& grid) {
   heat_ += "</g>\n";
 }
 
-void TableSvg::shapeZones(const agent::position::ShapeZones& zones) {
+std::string TableSvg::points(const agent::position::ConvexPolygon& polygon) const {
+  std::string out;
+  for (int i = 0; i < polygon.count; ++i) {
+    if (i > 0) out += ' ';
+    out += num(px(polygon[i].x)) + "," + num(py(polygon[i].y));
+  }
+  return out;
+}
+
+void TableSvg::shapeZones(const agent::position::ShapeZones& zones, const ZoneStyle& style) {
+  std::vector<const agent::position::ShapeZone*> drawn;
+  for (const agent::position::ShapeZone& z : zones.zones()) {
+    if ((style.exclude & agent::shots::ballBit(z.ball)) == 0) drawn.push_back(&z);
+  }
   zones_ +=
       "<g id=\"shape-zones\" stroke=\"#000000\" stroke-opacity=\"0.25\" stroke-width=\"0.5\">\n";
-  for (const agent::position::ShapeZone& z : zones.zones()) {
-    std::string points;
-    for (int i = 0; i < z.polygon.count; ++i) {
-      if (i > 0) points += ' ';
-      points += num(px(z.polygon[i].x)) + "," + num(py(z.polygon[i].y));
-    }
-    zones_ += "<polygon class=\"zone\" data-ball=\"" + std::to_string(int{z.ball}) +
-              "\" data-pocket=\"" + std::string(physics::pocketName(z.pocket)) +
-              "\" data-rating=\"" + num(z.rating) + "\" points=\"" + points + "\" fill=\"" +
-              ballColour(z.ball) + "\" fill-opacity=\"" + num(0.05 + 0.3 * z.rating) + "\"/>\n";
+  for (const agent::position::ShapeZone* z : drawn) {
+    const std::string pocket(physics::pocketName(z->pocket));
+    zones_ += "<polygon class=\"zone\" data-ball=\"" + std::to_string(int{z->ball}) +
+              "\" data-pocket=\"" + pocket + "\" data-rating=\"" + num(z->rating) + "\" points=\"" +
+              points(z->polygon) + "\" fill=\"" + ballColour(z->ball) + "\" fill-opacity=\"" +
+              num(0.05 + 0.3 * z->rating) + "\"";
+    zones_ += style.labels ? "><title>ball " + std::to_string(int{z->ball}) + " " + pocket +
+                                 " rating " + num(z->rating) + " margin " + num(z->margin_deg) +
+                                 " deg</title></polygon>\n"
+                           : std::string("/>\n");
   }
   zones_ += "</g>\n";
+  if (!style.labels) return;
+  zones_ +=
+      "<g id=\"zone-tags\" font-family=\"sans-serif\" font-size=\"10\" "
+      "text-anchor=\"middle\">\n";
+  std::vector<bool> tagged(drawn.size(), false);
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    if (tagged[i]) continue;
+    const agent::position::ShapeZone* best = drawn[i];
+    for (std::size_t k = i; k < drawn.size(); ++k) {
+      if (drawn[k]->ball != drawn[i]->ball || drawn[k]->pocket != drawn[i]->pocket) continue;
+      tagged[k] = true;
+      if (drawn[k]->rating > best->rating) best = drawn[k];
+    }
+    zones_ += "<text x=\"" + num(px(best->centre.x)) + "\" y=\"" + num(py(best->centre.y) + 3.0) +
+              "\">" + std::to_string(int{best->ball}) + "&#8594;" +
+              std::string(physics::pocketName(best->pocket)) + "</text>\n";
+  }
+  zones_ += "</g>\n";
+}
+
+void TableSvg::centreLimits() {
+  limits_ = "<rect id=\"centre-limits\" x=\"" + num(px(kBallRadius)) + "\" y=\"" +
+            num(py(kTableLength - kBallRadius)) + "\" width=\"" +
+            num((kTableWidth - 2.0 * kBallRadius) * scale_) + "\" height=\"" +
+            num((kTableLength - 2.0 * kBallRadius) * scale_) +
+            "\" fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.4\" "
+            "stroke-dasharray=\"4 4\"/>\n";
+}
+
+void TableSvg::candidateShots(const agent::shots::ShotGenerator& gen, int count) {
+  candidates_ += "<g id=\"paths\" fill=\"none\" stroke-width=\"2\">\n";
+  const auto& shots = gen.shots();
+  for (int s = 0; s < count && s < static_cast<int>(shots.size()); ++s) {
+    const agent::shots::Shot& shot = shots[static_cast<std::size_t>(s)];
+    candidates_ += "<g class=\"candidate\" stroke=\"" +
+                   std::string(s == 0 ? "#c00000" : "#303030") + "\" opacity=\"" +
+                   num(1.0 - 0.6 * s / std::max(1, count)) + "\"><title>" +
+                   agent::shots::shotTypeName(shot.type) + " " + std::to_string(int{shot.ball}) +
+                   " " + std::string(physics::pocketName(shot.pocket)) + " " +
+                   num(shot.margin_deg) + " deg</title>\n";
+    for (std::int32_t i = shot.root; i >= 0;) {
+      const agent::shots::Step& st = gen.step(i);
+      if (st.type != agent::shots::StepType::kCueStrike) {
+        const physics::Vec2 to = (st.target_first + st.target_second) * 0.5;
+        candidates_ += "<line x1=\"" + num(px(st.start.x)) + "\" y1=\"" + num(py(st.start.y)) +
+                       "\" x2=\"" + num(px(to.x)) + "\" y2=\"" + num(py(to.y)) + "\"/>\n";
+      }
+      i = st.next;
+    }
+    candidates_ += "</g>\n";
+  }
+  candidates_ += "</g>\n";
 }
 
 void TableSvg::trajectory(physics::BallId ball, const std::vector<physics::Vec2>& points_m) {
@@ -144,6 +209,40 @@ void TableSvg::restingPlace(physics::BallId ball, physics::Vec2 pos_m) {
             num(px(pos_m.x)) + "\" cy=\"" + num(py(pos_m.y)) + "\" r=\"" +
             num(kBallRadius * scale_) + "\" fill=\"none\" stroke=\"" + ballColour(ball) +
             "\" stroke-width=\"1.5\" stroke-dasharray=\"3 2\"/>\n";
+}
+
+void TableSvg::cuePath(const std::vector<physics::Vec2>& points_m) {
+  cue_path_ +=
+      "<g id=\"cue-path\"><polyline class=\"cue-path\" fill=\"none\" stroke=\"#ffffff\" "
+      "stroke-width=\"2\" stroke-dasharray=\"6 3\" points=\"";
+  for (std::size_t i = 0; i < points_m.size(); ++i) {
+    if (i > 0) cue_path_ += ' ';
+    cue_path_ += num(px(points_m[i].x)) + "," + num(py(points_m[i].y));
+  }
+  cue_path_ += "\"/></g>\n";
+}
+
+void TableSvg::crossings(const agent::position::CrossingZones& crossings) {
+  crossings_ += "<g id=\"crossings\" fill=\"none\" stroke=\"#ff6a00\" stroke-width=\"1\">\n";
+  for (const agent::position::Rhombus& r : crossings.allRhombi()) {
+    crossings_ += "<polygon class=\"rhombus\" points=\"" + points(r.polygon) +
+                  "\" stroke-dasharray=\"2 2\"/>\n";
+  }
+  for (const agent::position::CrossingZone& z : crossings.zones()) {
+    crossings_ += "<g class=\"crossing\" fill=\"#ff6a00\" fill-opacity=\"" +
+                  num(0.2 + 0.5 * z.rating) + "\" stroke-width=\"1.5\"><title>crossing at " +
+                  num(z.s_centre) + " m, rating " + num(z.rating) + "</title>\n";
+    for (int k = z.first; k < z.first + z.count; ++k) {
+      crossings_ += "<polygon points=\"" +
+                    points(crossings.rhombi()[static_cast<std::size_t>(k)].polygon) + "\"/>\n";
+    }
+    // The aiming point: a 10 px cross (a path, not a circle: only balls are circles).
+    const double x = px(z.centre.x), y = py(z.centre.y);
+    crossings_ += "<path class=\"aim\" d=\"M" + num(x - 5) + "," + num(y - 5) + " L" + num(x + 5) +
+                  "," + num(y + 5) + " M" + num(x - 5) + "," + num(y + 5) + " L" + num(x + 5) +
+                  "," + num(y - 5) + "\" stroke=\"#000000\" stroke-width=\"2\"/>\n</g>\n";
+  }
+  crossings_ += "</g>\n";
 }
 
 void TableSvg::balls(const physics::TableState& table, physics::BallId called,
@@ -228,7 +327,8 @@ std::string TableSvg::str() const {
          num(0.5 * p.w * scale_) + "\" ry=\"" + num(0.5 * p.w * scale_) + "\" fill=\"" +
          (p.pocket == called_pocket_ ? "#cc9900" : "#050505") + "\"/>\n";
   }
-  s += paths_ + rests_ + balls_ + caption_ + "</svg>\n";
+  s += limits_ + candidates_ + paths_ + cue_path_ + crossings_ + rests_ + balls_ + caption_ +
+       "</svg>\n";
   return s;
 }
 

@@ -143,8 +143,17 @@ TEST_CASE("analyze: the SVG has its root and one circle per ball in play", "[age
     for (auto p = svg.find(s); p != std::string::npos; p = svg.find(s, p + 1)) ++n;
     return n;
   };
-  CHECK(count("<circle") == 15);  // 16 balls, one pocketed
+  CHECK(count("<g class=\"ball\"") == 15);  // 16 balls, one pocketed
   CHECK(count("<g") == count("</g>"));
-  CHECK(count("<line") > 0);
-  CHECK(count("fill=\"#") > 15);  // the heat map is there
+  // The shots' legs are lines in g#paths, the heat map's cells rects in g#heat.
+  const auto inside = [&svg](const std::string& group, const std::string& element) {
+    const auto begin = svg.find("<g id=\"" + group + "\"");
+    if (begin == std::string::npos) return 0;
+    const auto end = svg.find("\n</g>", begin);
+    int n = 0;
+    for (auto p = svg.find(element, begin); p < end; p = svg.find(element, p + 1)) ++n;
+    return n;
+  };
+  CHECK(inside("paths", "<line") > 0);
+  CHECK(inside("heat", "<rect") > 15);
 }

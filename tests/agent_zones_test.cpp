@@ -537,7 +537,15 @@ TEST_CASE("analyze: the SVG shows the shape zones, the cue path and its crossing
     }
     return n;
   };
-  CHECK(count("<circle") == 10);  // still one circle per ball: zones and marks are not circles
+  CHECK(count("<g class=\"ball\"") == 10);  // one group per ball in play
+  // Zones and marks are not circles: every circle is part of a ball's group (a ball group holds
+  // no other group, so its circles come after its start and before any </g>).
+  for (auto p = svg.find("<circle"); p != std::string::npos; p = svg.find("<circle", p + 1)) {
+    const auto ball = svg.rfind("<g class=\"ball\"", p);
+    const auto closed = svg.rfind("</g>", p);
+    CHECK(ball != std::string::npos);
+    CHECK((closed == std::string::npos || closed < ball));
+  }
   CHECK(count("<g") == count("</g>"));
   CHECK(count("<polyline") == 1);  // the cue path
 
