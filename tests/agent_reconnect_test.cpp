@@ -8,16 +8,12 @@
 // their own and carry on.
 #include <catch2/catch.hpp>
 
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +27,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "process_support.h"
 
 extern char** environ;
 
@@ -93,23 +91,14 @@ struct Reaper {
   }
 };
 
-struct Run {
-  int status = -1;
-  std::string out;  // stdout only
-};
+using test_support::freePort;
+using test_support::Run;
 
+// `args` (quoted for the shell): their standard output only.
 Run run(const std::vector<std::string>& args) {
   std::string cmd;
   for (const std::string& a : args) cmd += "'" + a + "' ";
-  Run r;
-  FILE* p = ::popen((cmd + "2>/dev/null").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
-    r.out.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return test_support::capture(cmd + "2>/dev/null");
 }
 
 std::string slurp(const fs::path& p) {
@@ -117,23 +106,6 @@ std::string slurp(const fs::path& p) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
-}
-
-// A port nobody listens on right now (bound to 0 and released).
-std::uint16_t freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return 0;
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  std::uint16_t port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0)
-    port = ntohs(a.sin_port);
-  ::close(fd);
-  return port;
 }
 
 template <class Pred>
@@ -245,13 +217,13 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
   const Run created = run({server_bin, "create-match", "--db", db, "--games", std::to_string(games),
                            "--clock", "60", "--seed", "11", names[0], names[1]});
   REQUIRE(created.status == 0);
-  const std::string match_id = std::to_string(std::atoll(created.out.c_str()));
+  const std::string match_id = std::to_string(std::atoll(created.output.c_str()));
   REQUIRE(match_id != "0");
 
   const auto matchResults = [&]() -> json {
     const Run r = run({server_bin, "results", "--db", db, "--match", match_id, "--json"});
     if (r.status != 0) return json();
-    const json j = json::parse(r.out, nullptr, false);
+    const json j = json::parse(r.output, nullptr, false);
     if (j.is_discarded() || !j.contains("matches") || j["matches"].empty()) return json();
     return j["matches"][0];
   };
@@ -261,7 +233,7 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
     for (int id = 1;; ++id) {
       const Run r = run({server_bin, "export-game", "--db", db, std::to_string(id)});
       if (r.status != 0) break;
-      out[id] = r.out;
+      out[id] = r.output;
     }
     return out;
   };

@@ -21,6 +21,7 @@
 #include "physics/constants.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
+#include "process_support.h"
 #include "rules/game_codec.h"
 
 using namespace ghostball;
@@ -528,6 +529,10 @@ TEST_CASE("analyze: the SVG shows the shape zones, the cue path and its crossing
   REQUIRE(in);
   const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   in.close();
+  // A real XML parser reads the whole document (libxml2's xmllint, as in the render tests).
+  const test_support::Run lint = test_support::run("xmllint --noout " + svg_path);
+  INFO(lint.output);
+  CHECK(lint.status == 0);
   std::remove(svg_path.c_str());
   const auto count = [&svg](const std::string& s, std::size_t from = 0,
                             std::size_t to = std::string::npos) {

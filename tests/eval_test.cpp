@@ -3,11 +3,8 @@
 // files, the stored break and the command line's errors.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,6 +18,7 @@
 #include "agent/local_game.h"
 #include "agent/player.h"
 #include "cli/eval.h"
+#include "process_support.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
@@ -38,22 +36,9 @@ cli::EvalOptions quiet(const std::string& player, int games, int jobs) {
   return o;
 }
 
-struct Run {
-  int status = -1;
-  std::string output;
-};
-
-Run run(const std::string& args) {
-  Run r;
-  FILE* p = ::popen((std::string(GHOSTBALL_CLI_BIN) + " " + args + " 2>&1").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
-    r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using test_support::Run;
+using test_support::run;
+const std::string kCli = std::string(GHOSTBALL_CLI_BIN) + " ";
 
 std::string readFile(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -182,7 +167,7 @@ TEST_CASE("runout: a bad line in a positions file is named by its number", "[eva
                     Catch::Contains("w.txt:1:") && Catch::Contains("does not require a shot"));
 
   const auto path = tempFile("bad_positions.txt", text);
-  const Run r = run("eval runout --no-progress --positions " + path.string());
+  const Run r = run(kCli + "eval runout --no-progress --positions " + path.string());
   std::filesystem::remove(path);
   INFO(r.output);
   CHECK(r.status == 2);
@@ -207,7 +192,7 @@ TEST_CASE(
 
   // The committed file is what its header's command writes.
   const std::string stored = readFile(GHOSTBALL_TEST_DATA_DIR "/runout_positions.txt");
-  const Run r = run("eval positions --count 100 --seed 1");
+  const Run r = run(kCli + "eval positions --count 100 --seed 1");
   CHECK(r.status == 0);
   CHECK(r.output == stored);
   CHECK(cli::parsePositions(stored, "runout_positions.txt").size() == 100);
@@ -291,12 +276,12 @@ TEST_CASE("eval commands reject bad flags with a clear message", "[eval]") {
       {"eval", "subcommand"},
   };
   for (const Case& c : cases) {
-    const Run r = run(c.args);
+    const Run r = run(kCli + c.args);
     INFO(c.args << "\n" << r.output);
     CHECK(r.status != 0);
     CHECK(r.output.find(c.message) != std::string::npos);
   }
-  const Run help = run("eval offbreak --help");
+  const Run help = run(kCli + "eval offbreak --help");
   CHECK(help.status == 0);
   CHECK(help.output.find("--clock") != std::string::npos);
 }

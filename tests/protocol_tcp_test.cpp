@@ -17,8 +17,6 @@
 #include <thread>
 #include <vector>
 
-#include <boost/asio/executor_work_guard.hpp>
-#include <boost/asio/io_context.hpp>
 #include <boost/asio/read_until.hpp>
 #include <boost/asio/streambuf.hpp>
 #include <boost/asio/write.hpp>
@@ -27,6 +25,7 @@
 #include "protocol/listener.h"
 #include "protocol/messages.h"
 #include "protocol/session.h"
+#include "server_test_support.h"
 
 using namespace ghostball::protocol;
 using namespace std::chrono_literals;
@@ -37,17 +36,7 @@ namespace {
 
 constexpr auto kWait = 10s;  // generous upper bound for anything that should happen
 
-// An io_context run by one background thread for the duration of a test.
-struct IoThread {
-  asio::io_context io;
-  asio::executor_work_guard<asio::io_context::executor_type> work = asio::make_work_guard(io);
-  std::thread thread{[this] { io.run(); }};
-  ~IoThread() {
-    work.reset();
-    io.stop();
-    thread.join();
-  }
-};
+using server_test::IoThread;
 
 // What the test server saw, shared with the test thread.
 struct ServerLog {

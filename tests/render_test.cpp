@@ -1,12 +1,9 @@
 // `ghostball render` end to end: the real executable writes SVG files, a real XML parser
 // (libxml2's xmllint) reads them back, and what they show is compared with independent data —
 // the state that was rendered, and the server's records of a game played by real processes.
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics/rng.h"
+#include "process_support.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 #include "server-sim/db.h"
@@ -26,22 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace ghostball;
 
-struct Run {
-  int status = -1;
-  std::string output;
-};
-
-Run run(const std::string& command) {
-  Run r;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
-    r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using test_support::Run;
+using test_support::run;
 
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("ghostball-render-" + std::to_string(::getpid()));

@@ -9,6 +9,7 @@
 
 #include <fstream>
 
+#include "process_support.h"
 #include "server-sim/bot.h"
 #include "server-sim/db.h"
 #include "server_test_support.h"
@@ -19,11 +20,7 @@ using nlohmann::json;
 
 namespace {
 
-std::uint16_t freePort() {
-  asio::io_context io;
-  asio::ip::tcp::acceptor a(io, {asio::ip::make_address("127.0.0.1"), 0});
-  return a.local_endpoint().port();
-}
+using test_support::freePort;
 
 pid_t spawnServer(const std::string& db, std::uint16_t port) {
   const pid_t pid = ::fork();

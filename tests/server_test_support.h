@@ -1,5 +1,6 @@
-// Shared pieces of the server tests: an io thread, a synchronous ClientConnection wrapper, a raw
-// line socket for bytes ClientConnection refuses to send, and a temporary database path.
+// Shared pieces of the server and protocol tests: an io_context run by one background thread for
+// the duration of a test, a synchronous ClientConnection wrapper, a raw line socket for bytes
+// ClientConnection refuses to send, and a temporary database path.
 #pragma once
 
 #include <unistd.h>
