@@ -21,6 +21,7 @@
 #include "physics/constants.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
+#include "process_support.h"
 #include "rules/game_codec.h"
 
 using namespace ghostball;
@@ -528,6 +529,10 @@ TEST_CASE("analyze: the SVG shows the shape zones, the cue path and its crossing
   REQUIRE(in);
   const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   in.close();
+  // A real XML parser reads the whole document (libxml2's xmllint, as in the render tests).
+  const test_support::Run lint = test_support::run("xmllint --noout " + svg_path);
+  INFO(lint.output);
+  CHECK(lint.status == 0);
   std::remove(svg_path.c_str());
   const auto count = [&svg](const std::string& s, std::size_t from = 0,
                             std::size_t to = std::string::npos) {
@@ -537,7 +542,15 @@ TEST_CASE("analyze: the SVG shows the shape zones, the cue path and its crossing
     }
     return n;
   };
-  CHECK(count("<circle") == 10);  // still one circle per ball: zones and marks are not circles
+  CHECK(count("<g class=\"ball\"") == 10);  // one group per ball in play
+  // Zones and marks are not circles: every circle is part of a ball's group (a ball group holds
+  // no other group, so its circles come after its start and before any </g>).
+  for (auto p = svg.find("<circle"); p != std::string::npos; p = svg.find("<circle", p + 1)) {
+    const auto ball = svg.rfind("<g class=\"ball\"", p);
+    const auto closed = svg.rfind("</g>", p);
+    CHECK(ball != std::string::npos);
+    CHECK((closed == std::string::npos || closed < ball));
+  }
   CHECK(count("<g") == count("</g>"));
   CHECK(count("<polyline") == 1);  // the cue path
 
