@@ -27,6 +27,8 @@ class TimedPlayer final : public agent::Player {
     if (const auto* j = dynamic_cast<const agent::planner::JPoolPlayer*>(inner_.get())) {
       naive_failed += j->lastPlan().naive_failed;
       repaired += j->lastPlan().repaired;
+      if (j->lastPlan().kind == "pot") ++pots;
+      if (j->lastPlan().position) ++position_pots;
     }
     if (trace) {
       if (const auto* j = dynamic_cast<const agent::planner::JPoolPlayer*>(inner_.get())) {
@@ -46,8 +48,10 @@ class TimedPlayer final : public agent::Player {
   }
   std::vector<double> seconds;
   bool trace = false;
-  long naive_failed = 0;  // jpool: aimed variants whose geometric φ did not pot
-  long repaired = 0;      // of those, repaired by the φ scan
+  long naive_failed = 0;   // jpool: aimed variants whose geometric φ did not pot
+  long repaired = 0;       // of those, repaired by the φ scan
+  long pots = 0;           // jpool: decisions that chose a pot
+  long position_pots = 0;  // of those, a position-speed variant (position_speed.h)
 
  protected:
   rules::GameShot breakShot(const rules::GameState&, const physics::Noise&,
@@ -134,6 +138,11 @@ int runSelfplay(const SelfplayOptions& o) {
       std::printf("%s aiming: %ld naive shots failed, %ld repaired (%.1f%%)\n", names[k].c_str(),
                   tp.naive_failed, tp.repaired,
                   100.0 * static_cast<double>(tp.repaired) / static_cast<double>(tp.naive_failed));
+      std::printf("%s position speeds: %ld of %ld pots chosen (%.1f%%)\n", names[k].c_str(),
+                  tp.position_pots, tp.pots,
+                  tp.pots
+                      ? 100.0 * static_cast<double>(tp.position_pots) / static_cast<double>(tp.pots)
+                      : 0.0);
     }
   }
   std::printf("draws %d; %s win rate %.1f%%; noise factor %g; %.1f s\n", m.draws, o.p1.c_str(),
