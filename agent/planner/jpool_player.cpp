@@ -29,6 +29,21 @@ bool expired(Time deadline) {
   return std::chrono::steady_clock::now() >= deadline;
 }
 
+// The selection's winner and its estimate into `p` (a variant the deadline left unsampled is
+// estimated by its noiseless prior).
+void takeSelection(Plan& p, const std::vector<Variant>& variants, const Selection& sel) {
+  const Variant& best = variants[static_cast<std::size_t>(sel.best)];
+  const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
+  p.shot = best.shot;
+  p.value = st.samples > 0 ? st.mean : best.prior;
+  p.success = st.success;
+  p.foul = st.foul;
+  p.samples = st.samples;
+  p.variants = static_cast<int>(variants.size());
+  p.total_samples = sel.total_samples;
+  p.deadline_hit = sel.deadline_hit;
+}
+
 // Where a decision turn leaves the game: `d` applied to a copy of `state`.
 std::optional<rules::GameState> afterDecision(const rules::GameState& state, rules::Decision d,
                                               Scratch& scratch) {
@@ -91,15 +106,7 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
   const Evaluator evaluator(params_, state);
   const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
                                                   scratch_, seed, deadline);
-  const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
-  p.shot = variants[static_cast<std::size_t>(sel.best)].shot;
-  p.value = st.mean;
-  p.success = st.success;
-  p.foul = st.foul;
-  p.samples = st.samples;
-  p.variants = static_cast<int>(variants.size());
-  p.total_samples = sel.total_samples;
-  p.deadline_hit = sel.deadline_hit;
+  takeSelection(p, variants, sel);
   return p;
 }
 
@@ -351,17 +358,9 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
                                                   scratch_, seed, deadline);
   const Variant& best = variants[static_cast<std::size_t>(sel.best)];
-  const VariantStats& st = sel.stats[static_cast<std::size_t>(sel.best)];
-  p.shot = best.shot;
+  takeSelection(p, variants, sel);
   p.kind = best.safety ? "safety" : "pot";
   p.position = best.position;
-  p.value = st.samples > 0 ? st.mean : best.prior;
-  p.success = st.success;
-  p.foul = st.foul;
-  p.samples = st.samples;
-  p.variants = static_cast<int>(variants.size());
-  p.total_samples = sel.total_samples;
-  p.deadline_hit = sel.deadline_hit;
   return p;
 }
 
