@@ -2,13 +2,17 @@
 // thread, and clients that misbehave.
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <future>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
@@ -20,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server-sim/http/http_server.h"
+#include "server-sim/viewer/viewer_api.h"
 
 namespace {
 
@@ -279,4 +284,26 @@ TEST_CASE("http: percent-decoding", "[http]") {
   CHECK_FALSE(http::percentDecode("%zz").has_value());
   CHECK_FALSE(http::percentDecode("abc%2").has_value());
   CHECK_FALSE(http::percentDecode("%").has_value());
+}
+
+TEST_CASE("http: a request target that is not UTF-8 gets a JSON 404 or 400, not a 500", "[http]") {
+  http::HttpServer web(http::HttpOptions{});
+  web.route("/a", echo("a"));
+  const std::string db = "/tmp/ghostball_http_utf8_" + std::to_string(::getpid()) + ".db";
+  ghostball::server::viewer::mountViewer(web, db);
+  REQUIRE_FALSE(web.start().has_value());
+  // Raw bytes: Beast passes obs-text through to the handlers, whose error messages quote it.
+  for (const auto& [target, status] : std::vector<std::pair<std::string, unsigned>>{
+           {"/\xff", 404}, {"/api/games/\xff", 400}, {"/api/games/1/shots/\xc3(/events", 400}}) {
+    Client c(web.port());
+    asio::write(c.socket, asio::buffer("GET " + target + " HTTP/1.1\r\nHost: x\r\n\r\n"));
+    const auto res = c.read();
+    INFO(target);
+    CHECK(res.result_int() == status);
+    const auto body = nlohmann::json::parse(res.body());  // valid JSON (invalid bytes replaced)
+    CHECK(body["error"].get<std::string>().find("\xef\xbf\xbd") != std::string::npos);
+  }
+  std::remove(db.c_str());
+  std::remove((db + "-wal").c_str());
+  std::remove((db + "-shm").c_str());
 }

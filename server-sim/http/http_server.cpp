@@ -76,7 +76,11 @@ std::string Request::header(std::string_view name) const {
 }
 
 Response Response::jsonError(int status, std::string_view message) {
-  return json(nlohmann::json{{"error", std::string(message)}}.dump(), status);
+  // The message often quotes the request (its path, a parameter), which need not be UTF-8:
+  // invalid bytes become U+FFFD instead of making dump() throw (a 500 for a client's typo).
+  return json(nlohmann::json{{"error", std::string(message)}}.dump(
+                  -1, ' ', false, nlohmann::json::error_handler_t::replace),
+              status);
 }
 
 Response Response::json(std::string body, int status) {
@@ -169,8 +173,8 @@ class Session : public std::enable_shared_from_this<Session> {
   void onHeader(beast::error_code ec) {
     if (ec) return onRead(ec);
     if (beast::iequals(parser_->get()[bhttp::field::expect], "100-continue")) {
-      auto cont = std::make_shared<bhttp::response<bhttp::empty_body>>(
-          bhttp::status::continue_, parser_->get().version());
+      auto cont = std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_,
+                                                                       parser_->get().version());
       bhttp::async_write(stream_, *cont,
                          [self = shared_from_this(), cont](beast::error_code e, std::size_t) {
                            if (e) return;

@@ -27,6 +27,12 @@ using nlohmann::json;
 
 namespace {
 
+// Names and texts in the records came from clients; a byte that is not UTF-8 is shown as U+FFFD
+// rather than failing the whole answer.
+std::string dumpJson(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 // A positive decimal id that fits an int64, or nullopt (the API answers 400).
 std::optional<std::int64_t> parseId(std::string_view s) {
   if (s.empty() || s.size() > 18) return std::nullopt;
@@ -80,7 +86,7 @@ class Api {
             g.isNull(5) ? json(nullptr) : json(protocol::endReasonName(g.integer(5)))},
            {"submissions", g.integer(6)}});
     }
-    return Response::json(out.dump());
+    return Response::json(dumpJson(out));
   }
 
   Response game(std::int64_t id) {
@@ -165,7 +171,7 @@ class Api {
                               {"foul", h.integer(20) != 0},
                               {"summary", h.isNull(21) ? json(nullptr) : json::parse(h.text(21))}});
     }
-    return Response::json(out.dump());
+    return Response::json(dumpJson(out));
   }
 
   // Shot k of game id simulated again, or an error response.
@@ -241,7 +247,7 @@ Response gamesRoute(Api& api, const Request& req) {
   auto r = api.replay(*id, *k);
   if (auto* err = std::get_if<Response>(&r)) return std::move(*err);
   const ShotReplay& replay = std::get<ShotReplay>(r);
-  if (seg[3] == "events") return Response::json(replayJson(replay).dump());
+  if (seg[3] == "events") return Response::json(dumpJson(replayJson(replay)));
   const auto t_text = req.queryParam("t");
   double t_s = 0.0;
   if (!t_text) return Response::jsonError(400, "positions needs ?t=seconds");
@@ -250,7 +256,7 @@ Response gamesRoute(Api& api, const Request& req) {
     return Response::jsonError(400, "bad time '" + *t_text + "'");
   json balls = json::array();
   for (const physics::Ball& b : positionsAt(replay, t_s)) balls.push_back(ballRow(b));
-  return Response::json(json{{"t", t_s}, {"balls", std::move(balls)}}.dump());
+  return Response::json(dumpJson(json{{"t", t_s}, {"balls", std::move(balls)}}));
 }
 
 }  // namespace
