@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -219,7 +220,8 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
   agent::LocalGameOptions lo = base;
   int last_shooter = -1;  // the side of the previous shot turn, for visits
   bool lost[2] = {false, false};
-  std::string visit_previous[2];  // the state before the side's previous shot of this visit
+  // The state the side's previous shot of this visit was decided on (formatted only if lost).
+  std::optional<rules::GameState> visit_previous[2];
   int shot_number[2] = {0, 0};
   lo.on_shot = [&](const agent::ShotRecord& r) {
     SideTally& s = t.side[r.shooter];
@@ -232,17 +234,15 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
     ++shot_number[r.shooter];
     if (last_shooter != r.shooter) {
       ++s.visits;
-      visit_previous[r.shooter].clear();
+      visit_previous[r.shooter].reset();
     }
     last_shooter = r.shooter;
-    const std::string before =
-        r.state_before != nullptr ? rules::formatGameState(*r.state_before) : std::string();
     if (r.report.physics_executed && r.report.verdict.foul) ++s.fouls;
     s.balls_pocketed += r.object_balls_pocketed;
     const bool is_break = r.turn_type == rules::TurnType::kBreak;
     if (is_break) ++s.break_shots;
     if (r.kept_turn) {
-      visit_previous[r.shooter] = before;
+      if (r.state_before != nullptr) visit_previous[r.shooter] = *r.state_before;
       ++s.kept;
       if (is_break) {
         ++s.break_kept;
@@ -256,10 +256,11 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       ++s.loss_causes[static_cast<int>(cause)];
       const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
                                turnLossName(classify(r)) + "; " + lossCauseName(cause) + ")";
-      if (!visit_previous[r.shooter].empty()) {
-        s.lost_positions.push_back({"before lost " + what, visit_previous[r.shooter]});
+      if (visit_previous[r.shooter]) {
+        s.lost_positions.push_back(
+            {"before lost " + what, rules::formatGameState(*visit_previous[r.shooter])});
       }
-      s.lost_positions.push_back({"lost " + what, before});
+      s.lost_positions.push_back({"lost " + what, rules::formatGameState(*r.state_before)});
     }
     lost[r.shooter] = true;
     return r.shooter != stop_at_turn_loss_of;

@@ -84,6 +84,7 @@ std::optional<Variant> aimCandidate(const AimInput& in, const shots::Shot& candi
   const double spread = in.sigma_phi_deg > 0.0 ? kWindowSigmas * in.sigma_phi_deg : 0.0;
   const double shrink = spread > 0.0 ? std::min(1.0, var.window_deg / spread) : 1.0;
   var.prior = at.value * shrink;
+  var.cue_rest = at.cue_rest;
   return var;
 }
 

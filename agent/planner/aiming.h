@@ -33,6 +33,7 @@ struct Variant {
   bool naive_ok = false;    // the geometric φ pocketed without repair
   double window_deg = 0.0;  // width of the φ window that pockets (noiseless)
   double prior = 0.0;       // the noiseless outcome's value, shrunk for narrow windows
+  physics::Vec2 cue_rest;   // m, where the noiseless shot leaves the cue ball (it pots: in play)
 };
 
 struct AimInput {

@@ -265,12 +265,12 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   std::vector<PositionVariants> positioned;
   if (P.position_targets > 0 && !expired(deadline)) {
     const std::uint32_t eight = game_is_eight ? shots::ballBit(physics::kEightBall) : 0u;
-    std::vector<position::ShapeZones> zones(placed.size());
-    for (std::size_t i = 0; i < placed.size(); ++i) {
-      position::ShapeZoneOptions zo;
-      zo.pocketable = targets | eight;
-      zones[i].compute(placed[i].table, zo);
-    }
+    // Shape zones ignore the cue ball, and the placed states differ only in it: one set serves
+    // every ball-in-hand spot.
+    position::ShapeZones zones;
+    position::ShapeZoneOptions zo;
+    zo.pocketable = targets | eight;
+    zones.compute(placed.front().table, zo);
     struct PositionTask {
       int placement, candidate;
       double a_mm, b_mm;
@@ -298,7 +298,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
       in.aim.placement = task.placement;
       in.aim.evaluator = &evaluator;
       in.aim.sigma_phi_deg = noise.sigma.phi;
-      in.zones = &zones[static_cast<std::size_t>(task.placement)];
+      in.zones = &zones;
       // The 8's zones count only when the shot pockets the shooter's last group ball.
       const bool last_ball = std::popcount(targets) == 1 && c.ball != physics::kEightBall;
       in.exclude = last_ball ? 0u : eight;

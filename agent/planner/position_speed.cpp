@@ -127,8 +127,7 @@ PositionVariants positionVariants(const PositionInput& in, const shots::Shot& ca
     if (!v) continue;
     // Kept when the re-aimed shot's cue ball rests where a shape zone rates it well (the
     // crossing zone was drawn on the strong shot's path, not this one's).
-    if (!probe(table, v->shot.params, scratch)) continue;
-    if (in.zones->ratingAt(scratch.path.points.back(), co.exclude) < co.min_rating) continue;
+    if (in.zones->ratingAt(v->cue_rest, co.exclude) < co.min_rating) continue;
     v->position = true;
     out.variants[static_cast<std::size_t>(k)] = std::move(v);
   }
