@@ -16,6 +16,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)  # reads the gzip-compressed oracle-finals fixture
 
 # Warnings as errors on our own code only; third-party headers come in as SYSTEM.
 add_library(ghostball_warnings INTERFACE)

@@ -1,11 +1,11 @@
 # cli: the `ghostball` tools executable, over a small library the tests use too.
-add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp bench.cpp
+add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp oracle.cpp bench.cpp bench_planner.cpp
   analyze.cpp plan.cpp eval_runner.cpp eval_report.cpp eval_offbreak.cpp eval_match.cpp
   eval_runout.cpp eval_positions.cpp eval_break.cpp table_svg.cpp)
 target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   nlohmann_json::nlohmann_json
-  PRIVATE ghostball_warnings)
+  PRIVATE ZLIB::ZLIB ghostball_warnings)
 
 # `ghostball render` (issue 6): SVG pictures of positions and recorded shots; it re-simulates
 # shots with the viewer's replay code and reads the server's records. Its SVG writer

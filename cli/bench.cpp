@@ -1,6 +1,7 @@
 #include "cli/bench.h"
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/json_io.h"
+#include "cli/oracle.h"
 #include "physics/constants.h"
 #include "physics/rack.h"
 #include "physics/rng.h"
@@ -20,6 +22,14 @@ namespace ghostball::cli {
 namespace {
 
 using namespace ghostball::physics;
+
+// CPU time of the calling thread, s: on a single-threaded loop it equals the wall time of a
+// quiet machine, and other processes sharing the cores (builds, CI) do not inflate it.
+double threadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double uniform(Rng& rng, double lo, double hi) {
   return lo + (hi - lo) * rng.uniform();
@@ -100,6 +110,12 @@ Workload fixtureWorkload(const std::string& path) {
   return w;
 }
 
+Workload oracleWorkload(const std::string& path) {
+  Workload w{"oracle", {}};
+  for (const OracleCase& c : readOracleFile(path)) w.cases.push_back({c.input, c.shot});
+  return w;
+}
+
 BenchResult runWorkload(const Workload& w, int repeats) {
   BenchResult r;
   r.name = w.name;
@@ -110,14 +126,13 @@ BenchResult runWorkload(const Workload& w, int repeats) {
     for (std::size_t k = 0; k < w.cases.size(); ++k) states[k] = w.cases[k].state;
     long events = 0;
     double simulated = 0.0;
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadSeconds();
     for (std::size_t k = 0; k < w.cases.size(); ++k) {
       const ShotOutcome out = sim.simulate(states[k], w.cases[k].shot);
       events += out.summary.num_events;
       simulated += out.summary.duration;
     }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = threadSeconds() - start;
     if (rep == 0 || seconds < r.seconds) r.seconds = seconds;
     r.events = events;
     r.simulated_seconds = simulated;

@@ -28,6 +28,8 @@ Workload breakWorkload(int count, std::uint64_t seed);
 Workload typicalWorkload(int count, std::uint64_t seed);
 // (a) every case of a physics fixture file.
 Workload fixtureWorkload(const std::string& path);
+// FastFiz's oracle-finals file: 10,000 shots on 2–16-ball tables and breaks.
+Workload oracleWorkload(const std::string& path);
 
 struct BenchResult {
   std::string name;

@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "cli/json_io.h"
+#include "cli/oracle.h"
 #include "physics/simulator.h"
+#include "physics/table_codec.h"
 
 namespace ghostball::cli {
 namespace {
@@ -214,6 +216,14 @@ ConformReport conformPhysics(const json& fixture) {
       continue;
     }
 
+    // FastFiz's output string is exact: its doubles are FastFiz's final positions.
+    const auto want_final =
+        physics::parseTableState(c.at("output").at("table_state").get<std::string>());
+    if (!want_final) throw std::runtime_error(id + ": output.table_state does not parse");
+    const bool identical = bitIdentical(state, want_final.value());
+    report.bit_identical.add(identical);
+    if (!identical) fail("bit-identical", "final table differs from FastFiz's in some bit");
+
     json got_events = json::array();
     for (const physics::Event& e : log) got_events.push_back(eventToJson(e));
     const json& want_events = c.at("events");
@@ -279,6 +289,12 @@ ConformReport conformPhysics(const json& fixture) {
         all_ok = all_ok && ok;
       }
     }
+    // Beyond the README's comparison: being bit-exact, the whole event log matches strictly
+    // even where FastFiz's own order is chaotic (sensitive and events_differ cases).
+    const bool strict_ok = sameEventSequence(got_events, want_events, why);
+    report.events_strict_all.add(strict_ok);
+    if (!strict_ok) fail("events_strict_all", why);
+    all_ok = all_ok && strict_ok;
     cat.full.add(all_ok);
     report.matched += all_ok ? 1 : 0;
   }
@@ -286,6 +302,11 @@ ConformReport conformPhysics(const json& fixture) {
 }
 
 ConformReport conformFile(const std::string& path) {
+  const auto ends_with = [&](std::string_view suffix) {
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".txt.gz") || ends_with(".txt")) return conformOracle(readOracleFile(path));
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   json fixture;
@@ -306,18 +327,26 @@ void printReport(std::ostream& os, const ConformReport& r, int max_mismatches) {
     return c.checked == 0 ? std::string("-")
                           : std::to_string(c.matched) + "/" + std::to_string(c.checked);
   };
-  os << std::left << std::setw(14) << "category" << std::setw(11) << "cases" << std::setw(11)
-     << "outcome" << std::setw(11) << "final" << std::setw(11) << "events" << std::setw(13)
+  os << std::left << std::setw(14) << "category" << std::setw(13) << "cases" << std::setw(13)
+     << "outcome" << std::setw(13) << "final" << std::setw(13) << "events" << std::setw(13)
      << "events_loose" << std::setw(11) << "sensitive"
      << "\n";
   for (const auto& [name, c] : r.categories) {
-    os << std::setw(14) << name << std::setw(11) << cell(c.full) << std::setw(11) << cell(c.outcome)
-       << std::setw(11) << cell(c.final_state) << std::setw(11) << cell(c.events) << std::setw(13)
+    os << std::setw(14) << name << std::setw(13) << cell(c.full) << std::setw(13) << cell(c.outcome)
+       << std::setw(13) << cell(c.final_state) << std::setw(13) << cell(c.events) << std::setw(13)
        << cell(c.events_loose) << std::setw(11) << cell(c.sensitive) << "\n";
   }
   const int shown = std::min<int>(max_mismatches, static_cast<int>(r.mismatches.size()));
   if (shown > 0) os << "first " << shown << " of " << r.mismatches.size() << " mismatches:\n";
   for (int k = 0; k < shown; ++k) os << "  " << r.mismatches[k] << "\n";
+  if (r.events_strict_all.checked > 0) {
+    os << "conform: " << r.kind << " events_strict_all=" << r.events_strict_all.matched << " of "
+       << r.events_strict_all.checked << "\n";
+  }
+  if (r.bit_identical.checked > 0) {
+    os << "conform: " << r.kind << " bit_identical=" << r.bit_identical.matched << " of "
+       << r.bit_identical.checked << "\n";
+  }
   os << "conform: " << r.kind << " matched=" << r.matched << " total=" << r.total << "\n";
 }
 

@@ -34,6 +34,10 @@ struct ConformReport {
   std::string kind;  // "physics", "rules" or "codec"
   std::map<std::string, CategoryReport> categories;
   std::vector<std::string> mismatches;  // one line per failed check, in case order
+  // Physics and oracle: non-throwing cases whose final table equals FastFiz's double for double.
+  CheckCount bit_identical;
+  // Physics: non-throwing cases whose whole event log matches strictly (1e-9 s, 1e-6 relative).
+  CheckCount events_strict_all;
   int matched = 0;
   int total = 0;
 };
@@ -42,10 +46,12 @@ struct ConformReport {
 ConformReport conformPhysics(const nlohmann::json& fixture);  // conform.cpp
 ConformReport conformRules(const nlohmann::json& fixture);    // conform_rules.cpp
 ConformReport conformCodec(const nlohmann::json& fixture);    // conform_codec.cpp
+// A physics/rules/codec JSON fixture, or an oracle-finals text file (.txt or .txt.gz).
 ConformReport conformFile(const std::string& path);
 
-// Per-category table, the first `max_mismatches` mismatches, and the last line
-// "conform: <kind> matched=<M> total=<N>".
+// Per-category table, the first `max_mismatches` mismatches, for physics and oracle files the
+// line "conform: <kind> bit_identical=<B> of <F>" (F: cases that did not throw), and the last
+// line "conform: <kind> matched=<M> total=<N>".
 void printReport(std::ostream& os, const ConformReport& report, int max_mismatches);
 
 }  // namespace ghostball::cli

@@ -11,12 +11,13 @@
 #include "agent/player.h"
 #include "cli/analyze.h"
 #include "cli/bench.h"
+#include "cli/bench_planner.h"
 #include "cli/conform.h"
 #include "cli/eval_cli.h"
 #include "cli/json_io.h"
 #include "cli/match.h"
-#include "cli/render.h"
 #include "cli/plan.h"
+#include "cli/render.h"
 #include "cli/selfplay.h"
 #include "physics/preconditions.h"
 #include "physics/rack.h"
@@ -139,12 +140,37 @@ int main(int argc, char** argv) {
   std::string bench_fixtures = "../shared/fixtures/fastfiz/physics.json";
   int bench_repeats = 3;
   int bench_count = 2000;
-  auto* bench = app.add_subcommand("bench", "Benchmark: shots/s, events/s and a signature");
+  std::string bench_oracle = "../shared/fixtures/fastfiz/oracle-finals.txt.gz";
+  cli::PlannerBenchOptions bench_planner;
+  bool bench_verbose = false;
+  auto* bench = app.add_subcommand(
+      "bench", "Benchmark with a signature: physics (shots/s) or planner (jpool's decisions)");
   bench->add_option("what", bench_what, "What to benchmark")
-      ->check(CLI::IsMember({"physics"}))
+      ->check(CLI::IsMember({"physics", "planner"}))
       ->capture_default_str();
-  bench->add_option("--fixtures", bench_fixtures, "physics.json to include (skipped if absent)")
+  bench
+      ->add_option("--fixtures", bench_fixtures,
+                   "physics: physics.json to include (skipped if absent)")
       ->capture_default_str();
+  bench
+      ->add_option("--oracle", bench_oracle,
+                   "physics: oracle-finals.txt.gz to include (skipped if absent)")
+      ->capture_default_str();
+  bench->add_option("--positions", bench_planner.positions, "planner: positions file")
+      ->capture_default_str();
+  bench->add_option("--noise", bench_planner.noise, "planner: FastFiz noise factor")
+      ->capture_default_str();
+  bench->add_option("--seed", bench_planner.seed, "planner: seed")->capture_default_str();
+  bench->add_option("--threads", bench_planner.threads, "planner: planning threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  bench->add_option("--params", bench_planner.params_file, "planner: parameter JSON");
+  bench->add_option("--positions-count", bench_planner.count, "planner: first N positions (0: all)")
+      ->capture_default_str();
+  bench->add_flag("--verbose", bench_verbose, "planner: one line per decision");
+  std::string bench_only;
+  bench->add_option("--only", bench_only, "physics: run just this workload (profiling)")
+      ->check(CLI::IsMember({"fixtures", "break", "typical", "oracle"}));
   bench->add_option("--repeats", bench_repeats, "Best of this many runs")->capture_default_str();
   bench->add_option("--count", bench_count, "Shots per generated workload")->capture_default_str();
 
@@ -263,16 +289,35 @@ int main(int argc, char** argv) {
       }
       return status;
     }
+    if (*bench && bench_what == "planner") {
+      const cli::PlannerBenchResult r =
+          cli::runPlannerBench(bench_planner, bench_verbose ? &std::cout : nullptr);
+      cli::printPlannerBench(std::cout, bench_planner, r);
+      return 0;
+    }
     if (*bench) {
       std::vector<cli::BenchResult> results;
-      std::ifstream probe(bench_fixtures);
-      if (probe) {
+      const auto wanted = [&](const char* name) {
+        return bench_only.empty() || bench_only == name;
+      };
+      if (!wanted("fixtures")) {
+      } else if (std::ifstream(bench_fixtures)) {
         results.push_back(cli::runWorkload(cli::fixtureWorkload(bench_fixtures), bench_repeats));
       } else {
         std::cerr << "bench: " << bench_fixtures << " not found, fixture workload skipped\n";
       }
-      results.push_back(cli::runWorkload(cli::breakWorkload(bench_count, 1), bench_repeats));
-      results.push_back(cli::runWorkload(cli::typicalWorkload(bench_count, 2), bench_repeats));
+      if (wanted("break")) {
+        results.push_back(cli::runWorkload(cli::breakWorkload(bench_count, 1), bench_repeats));
+      }
+      if (wanted("typical")) {
+        results.push_back(cli::runWorkload(cli::typicalWorkload(bench_count, 2), bench_repeats));
+      }
+      if (!wanted("oracle")) {
+      } else if (std::ifstream(bench_oracle)) {
+        results.push_back(cli::runWorkload(cli::oracleWorkload(bench_oracle), bench_repeats));
+      } else {
+        std::cerr << "bench: " << bench_oracle << " not found, oracle workload skipped\n";
+      }
       cli::printBench(std::cout, results);
       return 0;
     }

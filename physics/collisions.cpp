@@ -18,6 +18,16 @@ struct Rotation {
   Vec3 from(Vec3 w) const { return {w.x * c - w.y * s, w.x * s + w.y * c, w.z}; }
 };
 
+// §7.1 step 1: FastFiz reduces an angle to [0, 2π) through the fraction of a turn, which rounds
+// differently from adding 2π (1-ulp angles that grow into event-time differences in breaks).
+double wrapAngleFastFiz(double a) {
+  constexpr double kTurn = 2.0 * kPi;
+  if (a >= 0.0 && a < kTurn) return a;
+  const double f = a / kTurn;
+  const double g = f - static_cast<double>(static_cast<long long>(f));
+  return a < 0.0 ? (1.0 + g) * kTurn : g * kTurn;
+}
+
 void settleIfAtRest(Ball& b) {
   if (norm(b.vel) < kVelocityEpsilon && norm(b.spin) < kVelocityEpsilon) {
     b.vel = {};
@@ -35,9 +45,7 @@ void resolveBallCollision(Ball& ball1, Ball& ball2) {
   // strike). Each step rounds, and the tangential velocity left after a near-straight hit is
   // a cancellation that exposes the last bits of the angle, so the steps are kept as they are.
   const Vec2 d = ball2.pos - ball1.pos;
-  double angle_rad = std::atan2(d.y, d.x);
-  if (angle_rad < 0.0) angle_rad += 2.0 * kPi;
-  const double angle = degreesToRadians(radiansToDegrees(angle_rad));
+  const double angle = degreesToRadians(radiansToDegrees(wrapAngleFastFiz(std::atan2(d.y, d.x))));
   const Rotation rot{gsl_sf_cos(angle), gsl_sf_sin(angle)};
 
   const Vec2 v1 = rot.to(ball1.vel);

@@ -7,17 +7,18 @@
 namespace ghostball::physics {
 namespace {
 
-constexpr double kSpinDecayRate = 5.0 * kMuSpinning * kGravity / (2.0 * kBallRadius);  // rad/s²
-
 void zeroTiny(double& c) {
   if (std::fabs(c) < kEpsilon) c = 0.0;
 }
 
-// ωz decays towards zero at `amount` and never changes sign (§4).
-double decaySpin(double wz, double amount) {
+// ωz after dt s (§4), in FastFiz's evaluation order: the decay is not a precomputed rate times
+// dt, which rounds differently in about 1 shot in 2000. `factor` is 1/4 while sliding.
+double decaySpin(double wz, double dt, double factor) {
   if (std::fabs(wz) < kEpsilon) return 0.0;
-  if (wz > 0.0) return wz > amount ? wz - amount : 0.0;
-  return -wz > amount ? wz + amount : 0.0;
+  const double sign = wz > 0.0 ? 1.0 : -1.0;
+  const double decayed =
+      wz - 5.0 * kMuSpinning * kGravity * dt / (2.0 * kBallRadius) * sign * factor;
+  return decayed * wz <= 0.0 ? 0.0 : decayed;
 }
 
 // §4: FastFiz advances a moving ball in the frame where v points along +x and rotates the
@@ -76,7 +77,7 @@ bool advance(Ball& b, double dt) {
       const Vec2 w_back = f.from(w_new);
       b.spin.x = w_back.x;
       b.spin.y = w_back.y;
-      b.spin.z = decaySpin(b.spin.z, kSlidingSpinDecayFactor * kSpinDecayRate * dt);
+      b.spin.z = decaySpin(b.spin.z, dt, kSlidingSpinDecayFactor);
       break;
     }
     case BallState::kRolling: {
@@ -97,13 +98,13 @@ bool advance(Ball& b, double dt) {
       const Vec2 w_back = f.from(Vec2{w.x * scale, w.y * scale});
       b.spin.x = w_back.x;
       b.spin.y = w_back.y;
-      b.spin.z = decaySpin(b.spin.z, kSpinDecayRate * dt);
+      b.spin.z = decaySpin(b.spin.z, dt, 1.0);
       break;
     }
     case BallState::kSpinning:
       b.spin.x = 0.0;
       b.spin.y = 0.0;
-      b.spin.z = decaySpin(b.spin.z, kSpinDecayRate * dt);
+      b.spin.z = decaySpin(b.spin.z, dt, 1.0);
       break;
     default:
       return true;

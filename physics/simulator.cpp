@@ -23,6 +23,14 @@ struct Failure {
   ShotError error;
 };
 
+// §6.2: fixOverlap's test, evaluated left to right as FastFiz does: ((4R·R − dx²) − dy²).
+// Near contact `4R² − |d|²` disagrees with it in the last bit.
+bool overlapsFastFiz(Vec2 pi, Vec2 pj) {
+  const double dx = pi.x - pj.x;
+  const double dy = pi.y - pj.y;
+  return 4.0 * R * R - dx * dx - dy * dy > 0.0;
+}
+
 }  // namespace
 
 std::string_view shotErrorName(ShotError e) {
@@ -89,7 +97,6 @@ void Simulator::removeInvolving(int ball) {
 }
 
 bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
-  constexpr double kContact2 = 4.0 * R * R;
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
@@ -101,7 +108,7 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
       if (((moved >> i) & 1u) == 0 && ((moved >> j) & 1u) == 0) continue;
       const Ball& bj = state.balls[j];
       if (!isInPlay(bj.state)) continue;
-      if (kContact2 - normSquared(bi.pos - bj.pos) > 0.0) {
+      if (overlapsFastFiz(bi.pos, bj.pos)) {
         any = true;
         break;
       }
@@ -131,8 +138,8 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
     for (int k = 0; k < near_count; ++k) {
       Ball& bi = state.balls[near_i[k]];
       Ball& bj = state.balls[near_j[k]];
+      if (!overlapsFastFiz(bi.pos, bj.pos)) continue;
       const Vec2 d = bi.pos - bj.pos;
-      if (kContact2 - normSquared(d) <= 0.0) continue;
       overlapped = true;
       bi.pos += d / norm(d) * kOverlapNudge;
       const Vec2 back = bj.pos - bi.pos;

@@ -9,6 +9,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for scripts/fuzz.sh
   chromium chromium-driver  # the viewer's browser test (tests/browser, with playwright-core)
   libxml2-utils  # xmllint: the render test parses the SVG output
+  zlib1g-dev  # reads the gzip-compressed FastFiz oracle fixture (conform, bench)
 )
 # Debian's npm (and its nodejs) unless a Node.js with npm is already installed: a NodeSource
 # nodejs package ships its own npm and conflicts with Debian's.

@@ -1,6 +1,7 @@
 #include "agent/planner/time_budget.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ghostball::agent::planner {
 
@@ -14,9 +15,12 @@ double shotBudgetSeconds(const Clock& clock, int own_balls_left, const PlannerPa
 
 std::chrono::steady_clock::time_point shotDeadline(const Clock& clock, int own_balls_left,
                                                    const PlannerParams& params) {
+  const double seconds = shotBudgetSeconds(clock, own_balls_left, params);
+  // An infinite budget (bench planner) is no deadline: the search ends at its sample budget.
+  if (std::isinf(seconds)) return clock.deadline;
   const auto now = std::chrono::steady_clock::now();
   const auto budget = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(shotBudgetSeconds(clock, own_balls_left, params)));
+      std::chrono::duration<double>(seconds));
   return std::min(clock.deadline, now + budget);
 }
 
