@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "physics/constants.h"
 #include "physics/vec.h"
 
 namespace ghostball::physics {
@@ -57,6 +58,8 @@ struct Ball {
 };
 
 // Contact-point slip velocity u = v + R (ẑ × ω), spec §3.
-Vec2 slipVelocity(const Ball& b);
+inline Vec2 slipVelocity(const Ball& b) {
+  return {b.vel.x - kBallRadius * b.spin.y, b.vel.y + kBallRadius * b.spin.x};
+}
 
 }  // namespace ghostball::physics

@@ -32,25 +32,6 @@ struct Frame {
 
 }  // namespace
 
-Vec2 slipVelocity(const Ball& b) {
-  return {b.vel.x - kBallRadius * b.spin.y, b.vel.y + kBallRadius * b.spin.x};
-}
-
-void classify(Ball& b) {
-  if (!isInPlay(b.state)) return;
-  if (norm(b.vel) >= kVelocityEpsilon) {
-    b.state = norm(slipVelocity(b)) >= kVelocityEpsilon ? BallState::kSliding : BallState::kRolling;
-  } else if (std::fabs(b.spin.z) >= kVelocityEpsilon) {
-    b.state = BallState::kSpinning;
-    b.spin.x = 0.0;
-    b.spin.y = 0.0;
-  } else {
-    b.state = BallState::kStationary;
-    b.vel = {};
-    b.spin = {};
-  }
-}
-
 bool advance(Ball& b, double dt) {
   switch (b.state) {
     case BallState::kSliding: {

@@ -3,6 +3,7 @@
 #include <gsl/gsl_poly.h>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -100,15 +101,16 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
+  // Two balls can overlap only while their boxes meet (near_).
   bool any = exhaustive_;
-  for (int i = 0; i < state.count && !any; ++i) {
+  for (std::uint32_t rest = moved & ((1u << state.count) - 1u); rest != 0 && !any;
+       rest &= rest - 1) {
+    const int i = std::countr_zero(rest);
     const Ball& bi = state.balls[i];
     if (!isInPlay(bi.state)) continue;
-    for (int j = 0; j < i; ++j) {
-      if (((moved >> i) & 1u) == 0 && ((moved >> j) & 1u) == 0) continue;
-      const Ball& bj = state.balls[j];
-      if (!isInPlay(bj.state)) continue;
-      if (overlapsFastFiz(bi.pos, bj.pos)) {
+    for (std::uint32_t others = near_[i]; others != 0; others &= others - 1) {
+      const Ball& bj = state.balls[std::countr_zero(others)];
+      if (isInPlay(bj.state) && overlapsFastFiz(bi.pos, bj.pos)) {
         any = true;
         break;
       }
@@ -150,6 +152,15 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   return false;
 }
 
+const Simulator::Friction& Simulator::friction(const TableState& state, int b) {
+  Friction& f = friction_[b];
+  if (friction_stamp_[b] != stamp_) {
+    friction_stamp_[b] = stamp_;
+    f.defined = frictionDirection(state.balls[b], f.direction, f.mu);
+  }
+  return f;
+}
+
 void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b2) {
   const Ball& ball1 = state.balls[i];
   const Ball& ball2 = state.balls[j];
@@ -160,17 +171,17 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
                        box1.y_max < box2.y_min || box2.y_max < box1.y_min)) {
     return;  // the two paths never come within 2R (+1e-5 m) before either ball's horizon
   }
-  Vec2 h1;
-  double mu1 = 0.0;
-  if (!frictionDirection(ball1, h1, mu1)) return;
+  const Friction& f1 = friction(state, i);
+  if (!f1.defined) return;
+  const Vec2 h1 = f1.direction;
+  const double mu1 = f1.mu;
   // Bit-exact with FastFiz (checked against the fixture times): each ball's term of A is
   // (½ g μ)·ĥ, and the t² coefficient is summed per component, x first, left to right.
   Vec2 accel2;  // ½ g μ2·ĥ2
   if (isMoving(ball2.state)) {
-    Vec2 h2;
-    double mu2 = 0.0;
-    if (!frictionDirection(ball2, h2, mu2)) return;
-    accel2 = h2 * (0.5 * kGravity * mu2);
+    const Friction& f2 = friction(state, j);
+    if (!f2.defined) return;
+    accel2 = f2.direction * (0.5 * kGravity * f2.mu);
   }
   const Vec2 c = ball2.pos - ball1.pos;
   const Vec2 b = ball2.vel - ball1.vel;
@@ -236,7 +247,8 @@ void extendOverPath(double& lo, double& hi, double p, double v, double a, double
 
 }  // namespace
 
-void Simulator::updateBox(const Ball& ball, int b) {
+void Simulator::updateBox(const TableState& state, int b) {
+  const Ball& ball = state.balls[b];
   // Covers the ball's analytic path (the motion model the quartic uses) from now to its
   // horizon, grown by R plus a slack far above rounding and the 1e-11 m overlap nudges.
   constexpr double kInf = 1e300;
@@ -244,10 +256,11 @@ void Simulator::updateBox(const Ball& ball, int b) {
   Box& box = boxes_[b];
   box = {ball.pos.x, ball.pos.x, ball.pos.y, ball.pos.y};
   if (isMoving(ball.state)) {
-    Vec2 h;
-    double mu = 0.0;
+    const Friction& f = friction(state, b);
+    const Vec2 h = f.direction;
+    const double mu = f.mu;
     const double span = horizon_[b] - now_;
-    if (!frictionDirection(ball, h, mu) || !(span < 1e3)) {
+    if (!f.defined || !(span < 1e3)) {
       box = {-kInf, kInf, -kInf, kInf};
       return;
     }
@@ -262,11 +275,31 @@ void Simulator::updateBox(const Ball& ball, int b) {
   box.y_max += R + kSlack;
 }
 
-Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) const {
+void Simulator::updateNear(int count, int b) {
+  const Box& box = boxes_[b];
+  const std::uint32_t bit = 1u << b;
+  std::uint32_t row = 0;
+  for (int k = 0; k < count; ++k) {
+    const Box& other = boxes_[k];
+    const bool meet = k != b && !(box.x_max < other.x_min || other.x_max < box.x_min ||
+                                  box.y_max < other.y_min || other.y_max < box.y_min);
+    if (meet) {
+      row |= 1u << k;
+      near_[k] |= bit;
+    } else {
+      near_[k] &= ~bit;
+    }
+  }
+  near_[b] = row;
+}
+
+Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) {
   const Ball& ball = state.balls[b];
-  Vec2 h;
-  double mu = 0.0;
-  if (!isMoving(ball.state) || !frictionDirection(ball, h, mu)) return {};
+  if (!isMoving(ball.state)) return {};
+  const Friction& f = friction(state, b);
+  if (!f.defined) return {};
+  const Vec2 h = f.direction;
+  const double mu = f.mu;
   const double k = 0.5 * mu * kGravity;
   const Vec2 p = ball.pos;
   const Vec2 v = ball.vel;
@@ -351,10 +384,15 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
     }
     hits[k] = nextBoundary(state, b);
     if (hits[k].type != EventType::kNoEvent) horizon_[b] = std::min(horizon_[b], hits[k].time);
-    updateBox(state.balls[b], b);
+    updateBox(state, b);
+  }
+  for (int b : involved) {
+    if (b >= 0) updateNear(state.count, b);
   }
   // FastFiz's order: every moving i in vector order, then every j in vector order, where i
   // or j is involved. For an uninvolved i only j = b1, b2 qualify, taken in vector order.
+  // Pairs whose boxes do not meet predict nothing, so only near pairs are visited (in the same
+  // order), unless the simulator is exhaustive.
   const int low = b2 < 0 ? b1 : std::min(b1, b2);
   const int high = b2 < 0 ? -1 : std::max(b1, b2);
   auto pair = [&](int i, int j) {
@@ -363,15 +401,17 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
     if (isMoving(bj.state) && bj.id < bi.id) return;  // each moving pair once, lower id first
     predictPair(state, i, j, b1, b2);
   };
+  const std::uint32_t all = (1u << state.count) - 1u;
   for (int i = 0; i < state.count; ++i) {
     if (!isMoving(state.balls[i].state)) continue;
+    const std::uint32_t candidates = exhaustive_ ? all & ~(1u << i) : near_[i];
     if (i == b1 || i == b2) {
-      for (int j = 0; j < state.count; ++j) {
-        if (j != i) pair(i, j);
+      for (std::uint32_t rest = candidates; rest != 0; rest &= rest - 1) {
+        pair(i, std::countr_zero(rest));
       }
     } else {
-      pair(i, low);
-      if (high >= 0) pair(i, high);
+      if ((candidates >> low) & 1u) pair(i, low);
+      if (high >= 0 && ((candidates >> high) & 1u)) pair(i, high);
     }
   }
   for (int k = 0; k < 2; ++k) {
@@ -403,7 +443,9 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
   next_seq_ = 0;
   now_ = 0.0;
   horizon_.fill(kNoHorizon);
-  for (int k = 0; k < state.count; ++k) updateBox(state.balls[k], k);
+  ++stamp_;
+  for (int k = 0; k < state.count; ++k) updateBox(state, k);
+  for (int k = 0; k < state.count; ++k) updateNear(state.count, k);
   push(0.0, EventType::kCueStrike, cue, -1, 0);
   for (int iteration = 0; queue_size_ > 0; ++iteration) {
     if (iteration >= kMaxLoopIterations - 1) {
@@ -465,6 +507,7 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
     }
     removeInvolving(e.i);
     if (e.j >= 0) removeInvolving(e.j);
+    ++stamp_;
     predictAfter(state, e.i, e.j);
 
     ev.ball1_after = ball1;

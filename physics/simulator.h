@@ -81,11 +81,20 @@ class Simulator {
     EventType type = EventType::kNoEvent;
     std::uint8_t where = 0;
   };
-  BoundaryHit nextBoundary(const TableState& state, int b) const;
+  BoundaryHit nextBoundary(const TableState& state, int b);
   struct Box {
     double x_min, x_max, y_min, y_max;  // m
   };
-  void updateBox(const Ball& ball, int b);
+  void updateBox(const TableState& state, int b);
+  // frictionDirection of ball b, computed once per event (the balls change only between them).
+  struct Friction {
+    Vec2 direction;
+    double mu = 0.0;
+    bool defined = false;
+  };
+  const Friction& friction(const TableState& state, int b);
+  // Recomputes ball b's row and column of near_ from the current boxes.
+  void updateNear(int count, int b);
 
   static constexpr double kNoHorizon = 1e300;     // s: a ball with no own event queued
   static constexpr double kHorizonMargin = 1e-9;  // s per s of shot time, and absolute
@@ -105,6 +114,13 @@ class Simulator {
   LazyRoot lazy_roots_[kMaxBalls][kMaxBalls]{};
   // Per vector index: where the ball can be until its horizon (see updateBox).
   std::array<Box, kMaxBalls> boxes_{};
+  // Per vector index: bit j set when ball j's box meets this ball's. Two balls can only touch
+  // (a collision, or an overlap for fixOverlap) while their boxes meet, so the overlap check and
+  // the pair predictions look at these pairs only: O(moved) instead of O(moved × balls).
+  std::array<std::uint32_t, kMaxBalls> near_{};
+  std::array<Friction, kMaxBalls> friction_{};
+  std::array<std::uint64_t, kMaxBalls> friction_stamp_{};
+  std::uint64_t stamp_ = 0;  // bumped whenever the balls may have changed
   bool exhaustive_ = false;
 };
 

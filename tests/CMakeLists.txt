@@ -102,3 +102,23 @@ foreach(binary ghostball_tests ghostball_server_tests ghostball_xmlrpc_tests)
     "$<TARGET_FILE:${binary}> --list-test-names-only > ${binary}.names; test -s ${binary}.names && ! grep -nE ';|^-' ${binary}.names"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# Pinned behaviour (issue 13): the bench physics signature and a hash of jpool's decisions, each
+# pinned once in tests/pinned/values.cmake. The planner's hash is asserted at 1 and at 4 planning
+# threads (a fixed sample budget and no deadline: independent of the machine's speed).
+include(${CMAKE_CURRENT_SOURCE_DIR}/pinned/values.cmake)
+set(pinned_check ${CMAKE_CURRENT_SOURCE_DIR}/pinned/check_signature.cmake)
+set(fixtures_dir ${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz)
+add_test(NAME "pinned: bench physics signature"
+  COMMAND ${CMAKE_COMMAND} -DEXPECTED=${GHOSTBALL_PINNED_BENCH_PHYSICS}
+    "-DCOMMAND=$<TARGET_FILE:ghostball>;bench;physics;--repeats;1;--fixtures;${fixtures_dir}/physics.json;--oracle;${fixtures_dir}/oracle-finals.txt.gz"
+    -P ${pinned_check})
+foreach(threads 1 4)
+  add_test(NAME "pinned: jpool decisions on the run-out positions, ${threads} threads"
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=${GHOSTBALL_PINNED_PLANNER_DECISIONS}
+      "-DCOMMAND=$<TARGET_FILE:ghostball>;bench;planner;--positions;${GHOSTBALL_ROOT}/tests/data/runout_positions.txt;--noise;1;--seed;1;--threads;${threads}"
+      -P ${pinned_check})
+endforeach()
+set_tests_properties("pinned: bench physics signature"
+  "pinned: jpool decisions on the run-out positions, 1 threads"
+  "pinned: jpool decisions on the run-out positions, 4 threads" PROPERTIES LABELS pinned TIMEOUT 600)
