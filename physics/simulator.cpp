@@ -101,9 +101,20 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
-  // Two balls can overlap only while their boxes meet (near_).
+  // Two balls can overlap only while their boxes meet (near_). Before the strike (every ball
+  // "moved") near_ is not set up for resting pairs, so every pair is checked.
   bool any = exhaustive_;
-  for (std::uint32_t rest = moved & ((1u << state.count) - 1u); rest != 0 && !any;
+  const std::uint32_t all = (1u << state.count) - 1u;
+  if ((moved & all) == all) {
+    for (int i = 0; i < state.count && !any; ++i) {
+      if (!isInPlay(state.balls[i].state)) continue;
+      for (int j = 0; j < i && !any; ++j) {
+        any = isInPlay(state.balls[j].state) &&
+              overlapsFastFiz(state.balls[i].pos, state.balls[j].pos);
+      }
+    }
+  }
+  for (std::uint32_t rest = moved & all; rest != 0 && !any && (moved & all) != all;
        rest &= rest - 1) {
     const int i = std::countr_zero(rest);
     const Ball& bi = state.balls[i];
@@ -445,7 +456,13 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
   horizon_.fill(kNoHorizon);
   ++stamp_;
   for (int k = 0; k < state.count; ++k) updateBox(state, k);
-  for (int k = 0; k < state.count; ++k) updateNear(state.count, k);
+  // near_ rows are needed only for moving balls, and for resting ones once they are involved in
+  // an event (predictAfter refreshes them): two balls that have rested since the start are
+  // never looked up as a pair.
+  near_.fill(0);
+  for (int k = 0; k < state.count; ++k) {
+    if (isMoving(state.balls[k].state)) updateNear(state.count, k);
+  }
   push(0.0, EventType::kCueStrike, cue, -1, 0);
   for (int iteration = 0; queue_size_ > 0; ++iteration) {
     if (iteration >= kMaxLoopIterations - 1) {

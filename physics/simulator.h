@@ -98,11 +98,12 @@ class Simulator {
 
   static constexpr double kNoHorizon = 1e300;     // s: a ball with no own event queued
   static constexpr double kHorizonMargin = 1e-9;  // s per s of shot time, and absolute
-  // A fast-scan root is within ~1e-15 relative of GSL's; 1e-7 s is far beyond that error and
-  // far below the spacing of real events. Roots this close to "now" go straight to GSL, so
-  // the 1e-8 s rules of §6.3/§6.4 are applied to GSL's value.
+  // A fast-scan root is within kMaxRootError (1e-9 s) of GSL's; an inexact time is queued
+  // kLazyWindow early, far beyond that error, so it is made exact before anything it could
+  // precede. Roots closer to "now" than kLazyRootMinimum go straight to GSL: the 1e-8 s rules of
+  // §6.3/§6.4 must see GSL's value there; above it a scan root decides them as GSL's would.
   static constexpr double kLazyWindow = 1e-7;       // s
-  static constexpr double kLazyRootMinimum = 1e-6;  // s
+  static constexpr double kLazyRootMinimum = 5e-8;  // s
 
   std::array<Pending, kQueueCapacity> queue_{};
   int queue_size_ = 0;
