@@ -304,7 +304,7 @@ void Simulator::updateNear(int count, int b) {
   near_[b] = row;
 }
 
-Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) {
+Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b, double tau) {
   const Ball& ball = state.balls[b];
   if (!isMoving(ball.state)) return {};
   const Friction& f = friction(state, b);
@@ -318,10 +318,34 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) {
   constexpr double L = kTableLength;
   constexpr double d = kCornerPocketInset;
 
+  // A boundary the ball cannot reach before its own state change (tau s from now) never fires:
+  // that transition is queued first and removes it, and the ball's horizon is the transition
+  // either way. Such lines are skipped by the extent of the path over [0, tau] (the same
+  // quadratic motion as the boundary equations), with a margin far above their rounding.
+  constexpr double kReachMargin = 1e-9;  // m
+  const double span = tau >= 0.0 ? tau * (1.0 + 1e-9) + 1e-12 : 1e300;
+  const bool bounded = span < 1e3;
+  double x_lo = p.x, x_hi = p.x, y_lo = p.y, y_hi = p.y;
+  double sum_lo = p.x + p.y, sum_hi = sum_lo, diff_lo = p.x - p.y, diff_hi = diff_lo;
+  if (bounded) {
+    extendOverPath(x_lo, x_hi, p.x, v.x, -k * h.x, span);
+    extendOverPath(y_lo, y_hi, p.y, v.y, -k * h.y, span);
+    extendOverPath(sum_lo, sum_hi, p.x + p.y, v.x + v.y, -k * (h.x + h.y), span);
+    extendOverPath(diff_lo, diff_hi, p.x - p.y, v.x - v.y, -k * (h.x - h.y), span);
+  }
+  auto reaches_below = [&](double lo, double line) {
+    return !bounded || lo <= line + kReachMargin;
+  };
+  auto reaches_above = [&](double hi, double line) {
+    return !bounded || hi >= line - kReachMargin;
+  };
+
   double best_time = 0.0;
   EventType best_type = EventType::kNoEvent;
   std::uint8_t best_where = 0;
-  auto consider = [&](double alpha, double beta, double gamma, bool is_rail, auto classify_hit) {
+  auto consider = [&](bool reachable, double alpha, double beta, double gamma, bool is_rail,
+                      auto classify_hit) {
+    if (!reachable) return;
     double r0 = 0.0;
     double r1 = 0.0;
     const int n = gsl_poly_solve_quadratic(alpha, beta, gamma, &r0, &r1);
@@ -353,8 +377,8 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) {
   };
   // A side line is a pocket inside the window at the moment of contact, else a rail (§1).
   auto side = [&](Rail below, Pocket middle, Rail above) {
-    return [=](double tau, EventType& type, std::uint8_t& where) {
-      const double y_hit = p.y + v.y * tau - k * h.y * tau * tau;
+    return [=](double root, EventType& type, std::uint8_t& where) {
+      const double y_hit = p.y + v.y * root - k * h.y * root * root;
       if (y_hit < kSidePocketLowY) {
         type = EventType::kRailCollision;
         where = static_cast<std::uint8_t>(below);
@@ -367,14 +391,20 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) {
       }
     };
   };
-  consider(-k * h.y, v.y, p.y - R, true, rail(Rail::kS));
-  consider(-k * h.y, v.y, p.y - L + R, true, rail(Rail::kN));
-  consider(-k * h.x, v.x, p.x - R, true, side(Rail::kSW, Pocket::kW, Rail::kNW));
-  consider(-k * h.x, v.x, p.x - W + R, true, side(Rail::kSE, Pocket::kE, Rail::kNE));
-  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y - d - R, false, pocket(Pocket::kSW));
-  consider(k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W, false, pocket(Pocket::kSE));
-  consider(k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L, false, pocket(Pocket::kNW));
-  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
+  consider(reaches_below(y_lo, R), -k * h.y, v.y, p.y - R, true, rail(Rail::kS));
+  consider(reaches_above(y_hi, L - R), -k * h.y, v.y, p.y - L + R, true, rail(Rail::kN));
+  consider(reaches_below(x_lo, R), -k * h.x, v.x, p.x - R, true,
+           side(Rail::kSW, Pocket::kW, Rail::kNW));
+  consider(reaches_above(x_hi, W - R), -k * h.x, v.x, p.x - W + R, true,
+           side(Rail::kSE, Pocket::kE, Rail::kNE));
+  consider(reaches_below(sum_lo, d + R), -k * (h.x + h.y), v.x + v.y, p.x + p.y - d - R, false,
+           pocket(Pocket::kSW));
+  consider(reaches_above(diff_hi, W - d - R), k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W,
+           false, pocket(Pocket::kSE));
+  consider(reaches_below(diff_lo, d + R - L), k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L,
+           false, pocket(Pocket::kNW));
+  consider(reaches_above(sum_hi, W + L - d - R), -k * (h.x + h.y), v.x + v.y,
+           p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
   return {best_time, best_type, best_where};
 }
 
@@ -393,7 +423,7 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
       push(now_ + tau, EventType::kStateChange, b, -1, 0);
       horizon_[b] = now_ + tau;
     }
-    hits[k] = nextBoundary(state, b);
+    hits[k] = nextBoundary(state, b, tau);
     if (hits[k].type != EventType::kNoEvent) horizon_[b] = std::min(horizon_[b], hits[k].time);
     updateBox(state, b);
   }

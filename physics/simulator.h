@@ -81,7 +81,9 @@ class Simulator {
     EventType type = EventType::kNoEvent;
     std::uint8_t where = 0;
   };
-  BoundaryHit nextBoundary(const TableState& state, int b);
+  // The ball's first cushion or pocket line; `tau`: seconds to its own next state change
+  // (negative: none).
+  BoundaryHit nextBoundary(const TableState& state, int b, double tau);
   struct Box {
     double x_min, x_max, y_min, y_max;  // m
   };
