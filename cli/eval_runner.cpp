@@ -15,19 +15,13 @@
 
 #include "agent/players.h"
 #include "cli/eval.h"
+#include "physics/seed_mix.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
 namespace ghostball::cli {
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // The progress line: one updating line on a terminal, a line per 10% (and at the end) otherwise.
 class Progress {
@@ -120,11 +114,12 @@ const char* lossCauseName(LossCause c) {
 }
 
 std::uint64_t evalGameSeed(std::uint64_t seed, int game) {
-  return splitmix(splitmix(seed) + static_cast<std::uint64_t>(game));
+  return physics::splitmix64(physics::splitmix64(seed) + static_cast<std::uint64_t>(game));
 }
 
 std::uint64_t evalPlayerSeed(std::uint64_t game_seed, int side) {
-  return splitmix(game_seed ^ (0x504C4159ull + static_cast<std::uint64_t>(side)));  // "PLAY"
+  return physics::splitmix64(game_seed ^
+                             (0x504C4159ull + static_cast<std::uint64_t>(side)));  // "PLAY"
 }
 
 const char* turnLossName(TurnLoss l) {

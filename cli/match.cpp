@@ -29,6 +29,7 @@
 
 #include "protocol/client_connection.h"
 #include "protocol/messages.h"
+#include "rules/names.h"
 
 extern char** environ;
 
@@ -235,7 +236,7 @@ struct GameLine {
   int shots = 0;
   bool ended = false;
   std::string winner;
-  int end_reason = 0;
+  rules::EndReason end_reason = rules::EndReason::kNone;
   SteadyClock::time_point started = SteadyClock::now();  // its first event
   std::optional<SteadyClock::time_point> finished;       // its game_ended notice
 };
@@ -365,7 +366,8 @@ int runMatch(const MatchOptions& o) {
             auto& g = games[std::atoll(ev["game_id"].c_str())];
             g.ended = true;
             if (!g.finished) g.finished = SteadyClock::now();
-            g.end_reason = std::atoi(ev["end_reason"].c_str());
+            g.end_reason = rules::endReasonFromInt(std::atoi(ev["end_reason"].c_str()))
+                               .value_or(rules::EndReason::kNone);
             if (ev["won"] == "1") g.winner = children[k].label;
           }
         }
@@ -414,7 +416,9 @@ int runMatch(const MatchOptions& o) {
         auto& line = games[id];
         if (g.value("status", "") == "finished") {
           line.ended = true;
-          if (!g.at("end_reason").is_null()) line.end_reason = g.at("end_reason").get<int>();
+          if (!g.at("end_reason").is_null())
+            line.end_reason = rules::endReasonFromInt(g.at("end_reason").get<std::int64_t>())
+                                  .value_or(rules::EndReason::kNone);
         }
       }
       // Finished games, in order, one line each; the game in progress on a live line.
@@ -442,7 +446,7 @@ int runMatch(const MatchOptions& o) {
                 .count();
         std::printf("%sgame %d/%d: %s (%s), %d shots, %.2f s\n", tty ? "\r" : "", game_no[id],
                     o.games, g.winner.empty() ? "no winner" : ("winner " + g.winner).c_str(),
-                    protocol::endReasonName(g.end_reason), g.shots, secs);
+                    std::string(rules::endReasonName(g.end_reason)).c_str(), g.shots, secs);
         std::fflush(stdout);
         ++printed_upto;
       }

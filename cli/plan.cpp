@@ -10,27 +10,9 @@
 #include "physics/simulator.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
+#include "rules/names.h"
 
 namespace ghostball::cli {
-namespace {
-
-const char* resultName(rules::ShotResult r) {
-  switch (r) {
-    case rules::ShotResult::kOk:
-      return "SR_OK";
-    case rules::ShotResult::kOkLostTurn:
-      return "SR_OK_LOST_TURN";
-    case rules::ShotResult::kBadParams:
-      return "SR_BAD_PARAMS";
-    case rules::ShotResult::kShotImpossible:
-      return "SR_SHOT_IMPOSSIBLE";
-    case rules::ShotResult::kTimeout:
-      return "SR_TIMEOUT";
-  }
-  return "?";
-}
-
-}  // namespace
 
 nlohmann::json planToJson(const rules::GameState& state, const agent::planner::Plan& plan,
                           double noise_factor) {
@@ -61,7 +43,8 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
   physics::Simulator sim;
   physics::Rng rng(kExpectedRngSeed);
   const rules::ShotReport r = rules::executeShot(after, plan.shot, sim, rng);
-  j["expected"] = {{"result", resultName(r.result)}, {"state", rules::formatGameState(after)}};
+  j["expected"] = {{"result", std::string(rules::shotResultFastFizName(r.result))},
+                   {"state", rules::formatGameState(after)}};
   return j;
 }
 

@@ -17,7 +17,7 @@ add_library(ghostball_protocol_wire
   xmlrpc_guard.cpp
 )
 target_include_directories(ghostball_protocol_wire PUBLIC ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_physics nlohmann_json::nlohmann_json
+target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_rules nlohmann_json::nlohmann_json
   PRIVATE ghostball_warnings)
 
 add_library(ghostball_protocol

@@ -139,7 +139,7 @@ json encode(const GameEnded& m) {
   return {{"type", std::string(m.kType)},
           {"game_id", m.game_id},
           {"won", m.won},
-          {"end_reason", m.end_reason}};
+          {"end_reason", static_cast<int>(m.end_reason)}};
 }
 
 // --- Decoding --------------------------------------------------------------------------------
@@ -331,7 +331,7 @@ Result<Message> decodeGameEnded(JsonReader& r) {
   GameEnded m;
   m.game_id = r.integer("game_id", 0, kMaxObjectId);
   m.won = r.boolean("won");
-  m.end_reason = static_cast<int>(r.integer("end_reason", 0, 255));
+  m.end_reason = static_cast<rules::EndReason>(r.integer("end_reason", 0, 255));
   return done(r, m);
 }
 
@@ -446,25 +446,6 @@ std::optional<Error> helloMismatch(const Hello& hello) {
                "this server speaks " + std::string(kProtocolName) + " version " +
                    std::to_string(kProtocolVersion) + "; the client asked for " +
                    hello.protocol.substr(0, 64) + " version " + std::to_string(hello.version)};
-}
-
-const char* endReasonName(std::int64_t end_reason) {
-  switch (end_reason) {
-    case 1:
-      return "won";
-    case 2:
-      return "the loser's shot ended it";
-    case 3:
-      return "time";
-    case 4:
-      return "crashed";
-    case 7:
-      return "off-break test";
-    case 8:
-      return "concession";
-    default:
-      return "ended";
-  }
 }
 
 }  // namespace ghostball::protocol

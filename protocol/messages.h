@@ -34,6 +34,7 @@
 #include "protocol/envelope.h"
 #include "protocol/errors.h"
 #include "rules/game_state.h"
+#include "rules/names.h"
 
 namespace ghostball::protocol {
 
@@ -210,13 +211,9 @@ struct GameEnded {
   static constexpr std::string_view kType = "game_ended";
   std::int64_t game_id = 0;
   bool won = false;
-  int end_reason = 0;  // FastFiz's games.end_reason (spec §14): 1 won, 2 lost, 3 time, 8 concede
+  rules::EndReason end_reason = rules::EndReason::kNone;  // FastFiz's games.end_reason (§14)
   bool operator==(const GameEnded&) const = default;
 };
-
-// A game's end reason in words, for tables and the viewer: 1 won, 2 the loser's shot ended it,
-// 3 time, 4 crashed (never collected its state), 7 off-break test, 8 concession.
-const char* endReasonName(std::int64_t end_reason);
 
 using Message = std::variant<Hello, RegisterAgent, GetShot, SubmitShot, Ping, Admin, HelloResult,
                              RegisterAgentResult, GetShotResult, SubmitShotResult, PingResult,

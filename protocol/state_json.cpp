@@ -2,23 +2,13 @@
 
 #include "protocol/json_reader.h"
 #include "protocol/messages.h"
+#include "rules/game.h"
 
 namespace ghostball::protocol {
 
 using nlohmann::json;
 using rules::GameType;
 using rules::TurnType;
-
-namespace {
-
-bool turnTypeLegal(GameType game, int tt) {
-  if (game == GameType::kEightBall) {
-    return tt == 0 || tt == 1 || tt == 2 || tt == 4 || tt == 5 || tt == 6 || tt == 7;
-  }
-  return tt == 0 || tt == 1 || tt == 4 || tt == 5 || tt == 8 || tt == 9;
-}
-
-}  // namespace
 
 json gameStateToJson(const rules::GameState& s) {
   json balls = json::array();
@@ -48,7 +38,7 @@ Result<rules::GameState> gameStateFromJson(const json& j, const std::string& pat
   const auto gt = r.integer("game_type", 1, 2);
   s.game_type = static_cast<GameType>(gt);
   const auto tt = r.integer("turn_type", 0, 9);
-  if (!r.failed() && !turnTypeLegal(s.game_type, static_cast<int>(tt))) {
+  if (!r.failed() && !rules::isLegalTurnType(s.game_type, static_cast<TurnType>(tt))) {
     r.fail(ErrorCode::kOutOfRange, r.fieldPath("turn_type") + ": turn type " + std::to_string(tt) +
                                        " is not used by game type " + std::to_string(gt));
   }

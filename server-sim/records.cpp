@@ -59,14 +59,6 @@ std::optional<MatchMode> matchModeFromName(std::string_view s) {
   if (s == "win_off_break") return MatchMode::kWinOffBreak;
   return std::nullopt;
 }
-const char* rulesetName(rules::Ruleset r) {
-  return r == rules::Ruleset::kBca ? "bca" : "fastfiz";
-}
-std::optional<rules::Ruleset> rulesetFromName(std::string_view s) {
-  if (s == "fastfiz") return rules::Ruleset::kFastFiz;
-  if (s == "bca") return rules::Ruleset::kBca;
-  return std::nullopt;
-}
 
 namespace {
 
@@ -117,7 +109,7 @@ MatchSpec matchSpecFromJson(const json& a) {
         throw std::invalid_argument("games: an integer 1..100000");
       m.games = v.get<int>();
     } else if (k == "ruleset") {
-      auto r = v.is_string() ? rulesetFromName(v.get<std::string>()) : std::nullopt;
+      auto r = v.is_string() ? rules::rulesetFromName(v.get<std::string>()) : std::nullopt;
       if (!r) throw std::invalid_argument("ruleset: fastfiz or bca");
       m.ruleset = *r;
     } else if (k == "noise") {
@@ -169,7 +161,7 @@ std::int64_t createMatch(Db& db, const MatchSpec& spec) {
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
         "clock, mode, seed, status, created_at) "
         "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'scheduled', ?11)")
-      .args(spec.tournament_id, a1, a2, spec.games, rulesetName(spec.ruleset),
+      .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
             matchModeName(spec.mode), static_cast<std::int64_t>(spec.seed), nowEpoch())
       .run();

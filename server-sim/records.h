@@ -27,6 +27,7 @@
 
 #include "physics/noise.h"
 #include "rules/game_state.h"
+#include "rules/names.h"
 #include "server-sim/db.h"
 
 namespace ghostball::server {
@@ -38,8 +39,6 @@ double nowEpoch();  // wall clock, seconds since 1970
 enum class MatchMode : std::uint8_t { kNormal = 0, kWinOffBreak = 1 };
 const char* matchModeName(MatchMode m);
 std::optional<MatchMode> matchModeFromName(std::string_view s);
-const char* rulesetName(rules::Ruleset r);
-std::optional<rules::Ruleset> rulesetFromName(std::string_view s);
 
 struct MatchSpec {
   std::string agent1;

@@ -10,10 +10,12 @@
 #include <boost/asio/post.hpp>
 
 #include "physics/rng.h"
+#include "physics/seed_mix.h"
 #include "physics/simulator.h"
 #include "protocol/state_json.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
+#include "rules/names.h"
 
 namespace ghostball::server {
 
@@ -27,38 +29,13 @@ namespace {
 
 constexpr const char* kServerName = "ghostball-server/0.1.0";
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c,
                       std::uint64_t salt) {
-  std::uint64_t h = splitmix(seed ^ salt);
-  h = splitmix(h ^ a);
-  h = splitmix(h ^ b);
-  return splitmix(h ^ c);
+  return physics::mixSeed(seed ^ salt, {a, b, c});
 }
 constexpr std::uint64_t kRackSalt = 0x5241434Bull;   // "RACK"
 constexpr std::uint64_t kNoiseSalt = 0x4E4F4953ull;  // "NOIS"
 constexpr std::uint64_t kRulesSalt = 0x52554C45ull;  // "RULE"
-
-const char* resultName(rules::ShotResult r) {
-  switch (r) {
-    case rules::ShotResult::kOk:
-      return "ok";
-    case rules::ShotResult::kOkLostTurn:
-      return "ok_lost_turn";
-    case rules::ShotResult::kBadParams:
-      return "bad_params";
-    case rules::ShotResult::kShotImpossible:
-      return "shot_impossible";
-    case rules::ShotResult::kTimeout:
-      return "timeout";
-  }
-  return "?";
-}
 
 json summaryJson(const physics::ShotSummary& s) {
   json pocketed = json::array();
@@ -363,7 +340,7 @@ void Server::startMatch(std::int64_t match_id) {
   m.agent[0] = s.integer(0);
   m.agent[1] = s.integer(1);
   m.games = static_cast<int>(s.integer(2));
-  m.ruleset = rulesetFromName(s.text(3)).value_or(rules::Ruleset::kFastFiz);
+  m.ruleset = rules::rulesetFromName(s.text(3)).value_or(rules::Ruleset::kFastFiz);
   auto n1 = physics::parseNoise(s.text(4));
   auto n2 = physics::parseNoise(s.text(5));
   m.noise[0] = n1 ? n1.value() : physics::Noise::none();
@@ -379,7 +356,7 @@ void Server::startMatch(std::int64_t match_id) {
   if (status == "scheduled") {
     db_->prepare("UPDATE matches SET status='running' WHERE id=?1").args(match_id).run();
     spdlog::info("match {} start: agent {} vs agent {}, {} games, {} rules, clock {} s, {}",
-                 match_id, m.agent[0], m.agent[1], m.games, rulesetName(m.ruleset), m.clock,
+                 match_id, m.agent[0], m.agent[1], m.games, rules::rulesetName(m.ruleset), m.clock,
                  matchModeName(m.mode));
   }
   auto& mref = matches_[match_id] = m;
@@ -477,13 +454,14 @@ void Server::recordState(GameRt& g) {
 
 // Ends a game (within the caller's transaction), starts the match's next one if any. `g` is
 // destroyed; returns the id of the next game (0: none) for announce() after the commit.
-void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, int reason) {
+void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, rules::EndReason reason) {
   db_->prepare(
          "UPDATE games SET status='finished', winner=?2, end_reason=?3, ended_at=?4 WHERE id=?1")
-      .args(g.id, winner, reason, nowEpoch())
+      .args(g.id, winner, static_cast<int>(reason), nowEpoch())
       .run();
-  spdlog::info("game {} end: winner {}, end reason {}", g.id,
-               winner ? std::to_string(*winner) : std::string("none"), reason);
+  spdlog::info("game {} end: winner {}, end reason {} ({})", g.id,
+               winner ? std::to_string(*winner) : std::string("none"), static_cast<int>(reason),
+               rules::endReasonName(reason));
   ended_unsent_.push_back(EndedNotice{g.id, {g.player[0], g.player[1]}, winner, reason});
   if (g.timer) g.timer->cancel();
   const auto match_id = g.match_id;
@@ -598,20 +576,21 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
   if (g.state_id != state_id || g.in_flight) return;  // moved on, or the submission decides
   const auto loser = g.toMove();
   const auto winner = loser == g.player[0] ? g.player[1] : g.player[0];
-  int reason = 0;
+  auto reason = rules::EndReason::kNone;
   if (g.handed_out && g.state.time_left != 0.0 && secondsSince(g.handed_at) > g.state.time_left)
-    reason = 3;
+    reason = rules::EndReason::kTime;
   else if (!g.handed_out &&
            Clock::now() >= g.pending_since + options_.unclaimed_grace +
                                std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(std::max(0.0, g.state.time_left))))
-    reason = 4;
-  if (reason == 0) {
+    reason = rules::EndReason::kCrashed;
+  if (reason == rules::EndReason::kNone) {
     armTimer(g);
     return;
   }
-  spdlog::info("game {} state {}: agent {} {}", game_id, state_id, loser,
-               reason == 3 ? "lost on time" : "never collected its state (crashed)");
+  spdlog::info(
+      "game {} state {}: agent {} {}", game_id, state_id, loser,
+      reason == rules::EndReason::kTime ? "lost on time" : "never collected its state (crashed)");
   try {
     Db::Tx tx(*db_);
     const auto next_match = g.match_id;
@@ -886,9 +865,10 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
   GameRt& g = *it->second;
   g.in_flight = false;
   const std::int64_t opponent = agent_id == g.player[0] ? g.player[1] : g.player[0];
-  const char* result = concede                                    ? "concede"
-                       : report.error != rules::RulesError::kNone ? "rules_error"
-                                                                  : resultName(report.result);
+  const std::string_view result = concede ? "concede"
+                                  : report.error != rules::RulesError::kNone
+                                      ? "rules_error"
+                                      : rules::shotResultName(report.result);
   try {
     Db::Tx tx(*db_);
     const bool ran = shot_required && !concede;
@@ -917,7 +897,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
     protocol::SubmitStatus status = protocol::SubmitStatus::kAccepted;
     std::optional<Error> error;
     if (concede) {
-      endGame(g, opponent, 8);
+      endGame(g, opponent, rules::EndReason::kConceded);
     } else if (report.error != rules::RulesError::kNone) {
       error = Error{ErrorCode::kInternalError, "the rules could not complete the shot"};
     } else {
@@ -930,7 +910,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
           break;
         case rules::ShotResult::kTimeout:
           status = protocol::SubmitStatus::kTimeExpired;
-          endGame(g, opponent, 3);
+          endGame(g, opponent, rules::EndReason::kTime);
           break;
         case rules::ShotResult::kOk:
         case rules::ShotResult::kOkLostTurn: {
@@ -940,9 +920,9 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
           recordState(g);
           if (rules::isTerminal(g.state)) {
             // The current player of a TT_WIN state is the winner.
-            endGame(g, g.toMove(), lost_turn ? 2 : 1);
+            endGame(g, g.toMove(), lost_turn ? rules::EndReason::kLost : rules::EndReason::kWon);
           } else if (mode == MatchMode::kWinOffBreak && lost_turn) {
-            endGame(g, std::nullopt, 7);
+            endGame(g, std::nullopt, rules::EndReason::kOffBreakTest);
           } else {
             announce_game = g.id;
           }

@@ -42,6 +42,7 @@
 #include "protocol/listener.h"
 #include "protocol/messages.h"
 #include "rules/game_state.h"
+#include "rules/names.h"
 #include "server-sim/db.h"
 #include "server-sim/password.h"
 #include "server-sim/records.h"
@@ -153,9 +154,9 @@ class Server {
   void recover();
   void pickUpScheduled();
   void startMatch(std::int64_t match_id);
-  void startGame(MatchRt& m);                                               // within a transaction
-  void recordState(GameRt& g);                                              // within a transaction
-  void endGame(GameRt& g, std::optional<std::int64_t> winner, int reason);  // within a tx
+  void startGame(MatchRt& m);   // within a transaction
+  void recordState(GameRt& g);  // within a transaction
+  void endGame(GameRt& g, std::optional<std::int64_t> winner, rules::EndReason reason);  // in a tx
   void announce(GameRt& g);  // after commit: long polls, your_turn, the deadline timer
   void armTimer(GameRt& g);
   void onDeadline(std::int64_t game_id, std::int64_t state_id);
@@ -168,7 +169,7 @@ class Server {
     std::int64_t game_id = 0;
     std::int64_t player[2] = {0, 0};
     std::optional<std::int64_t> winner;
-    int reason = 0;
+    rules::EndReason reason = rules::EndReason::kNone;
   };
   void sendEndedNotices();  // after commit
   void dropConn(ConnHandler* conn, std::int64_t agent_id);

@@ -87,7 +87,7 @@ std::vector<Message> everyMessage() {
       ErrorResponse{9, {ErrorCode::kStaleState, "state 344 was already played"}},
       ErrorResponse{std::nullopt, {ErrorCode::kBadJson, "syntax error"}},
       YourTurn{12, 346},
-      GameEnded{12, true, 1},
+      GameEnded{12, true, rules::EndReason::kWon},
   };
 }
 

@@ -243,7 +243,7 @@ TEST_CASE("server: long poll, your_turn, concession ends the game", "[server][tc
   auto ended = b.waitEnded(pa->shot->game_id);
   REQUIRE(ended.has_value());
   CHECK(ended->won);
-  CHECK(ended->end_reason == 8);
+  CHECK(ended->end_reason == rules::EndReason::kConceded);
   // Game 2: b breaks (alternating breaks), and was told so.
   auto pb = b.getShot(5000);
   REQUIRE(pb.ok());

@@ -7,6 +7,7 @@
 #include "agent/players.h"
 #include "physics/constants.h"
 #include "physics/rng.h"
+#include "physics/seed_mix.h"
 #include "rules/game.h"
 
 namespace ghostball::agent {
@@ -42,14 +43,6 @@ constexpr double kShotWeight = 0.25;
 constexpr std::uint64_t kSelectionSalt = 0x53454C45ull;   // "SELE"
 constexpr std::uint64_t kValidationSalt = 0x56414C49ull;  // "VALI"
 
-std::uint64_t mix(std::uint64_t x) {
-  // splitmix64's finaliser: neighbouring seeds give unrelated streams.
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 rules::GameShot toShot(const Point& p) {
   return breakShot(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
 }
@@ -66,7 +59,7 @@ struct Particle {
 }  // namespace
 
 std::uint64_t breakSampleSeed(std::uint64_t set_seed, int k) {
-  return mix(mix(set_seed) + static_cast<std::uint64_t>(k));
+  return physics::splitmix64(physics::splitmix64(set_seed) + static_cast<std::uint64_t>(k));
 }
 
 rules::GameShot breakShot(double a, double b, double theta, double phi, double v, double x,
@@ -100,7 +93,7 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
   for (int k = 0; k < samples; ++k) {
     const std::uint64_t s = breakSampleSeed(set_seed, k);
     physics::Rng rng(s);
-    physics::Rng noise_rng(mix(s));
+    physics::Rng noise_rng(physics::splitmix64(s));
     rules::GameState state = rules::rackedState(rules::GameType::kEightBall, rng);
     rules::GameShot executed = shot;
     noise.apply(executed.params, noise_rng);
@@ -122,7 +115,7 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
 BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& progress) {
   BreakSearchResult res;
   physics::Simulator sim;
-  physics::Rng rng(mix(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
+  physics::Rng rng(physics::splitmix64(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
     return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset));

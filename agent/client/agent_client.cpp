@@ -33,7 +33,7 @@ std::string formatEvent(const AgentEvent& e) {
       break;
     case AgentEvent::Kind::kGameEnded:
       os << "event=game_ended game_id=" << e.game_id << " won=" << (e.won ? 1 : 0)
-         << " end_reason=" << e.end_reason << " shots=" << e.shots;
+         << " end_reason=" << static_cast<int>(e.end_reason) << " shots=" << e.shots;
       break;
     case AgentEvent::Kind::kFatal:
       os << "event=fatal";

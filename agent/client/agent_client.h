@@ -69,7 +69,7 @@ struct AgentEvent {
   double think_ms = 0.0;
   bool conceded = false;
   bool won = false;
-  int end_reason = 0;
+  rules::EndReason end_reason = rules::EndReason::kNone;
   int shots = 0;
   std::string message;
 };

@@ -2,20 +2,11 @@
 
 #include <algorithm>
 
+#include "physics/seed_mix.h"
+
 namespace ghostball::agent::planner {
-namespace {
-
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 std::uint64_t taskSeed(std::uint64_t decision_seed, std::uint64_t a, std::uint64_t b) {
-  return mix(mix(mix(decision_seed) ^ a) ^ b);
+  return physics::mixSeed(decision_seed, {a, b});
 }
 
 WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "protocol/state_json.h"
+#include "rules/names.h"
 #include "server-sim/records.h"
 
 namespace ghostball::server::viewer {
@@ -14,7 +15,7 @@ std::variant<RecordedShot, RecordError> loadRecordedShot(Db& db, std::int64_t ga
   g.args(game_id);
   if (!g.step()) return RecordError{404, "no game " + std::to_string(game_id)};
   RecordedShot r;
-  r.ruleset = rulesetFromName(g.text(0)).value_or(rules::Ruleset::kFastFiz);
+  r.ruleset = rules::rulesetFromName(g.text(0)).value_or(rules::Ruleset::kFastFiz);
   if (k < 1) return RecordError{404, "shots are numbered from 1"};
   auto h = db.prepare(
       "SELECT st.state_json, s.na, s.nb, s.ntheta, s.nphi, s.nv, s.cue_x, s.cue_y, s.ball, "

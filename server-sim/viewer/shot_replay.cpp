@@ -7,6 +7,7 @@
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
+#include "rules/names.h"
 
 namespace ghostball::server::viewer {
 
@@ -22,11 +23,8 @@ ShotReplay replayShot(const rules::GameState& before, const rules::GameShot& exe
   r.start = placed.table;
   r.end = placed.table;
   if (!report.needs_physics) {
-    static constexpr const char* kResults[] = {"ok", "ok_lost_turn", "bad_params",
-                                               "shot_impossible", "timeout"};
-    const auto result = static_cast<std::size_t>(report.result);
     r.error = std::string("the rules ran no physics (result ") +
-              (result < std::size(kResults) ? kResults[result] : "?") +
+              std::string(rules::shotResultName(report.result)) +
               "; bad_params: the parameters or the cue placement are not allowed)";
     return r;
   }

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics/table.h"
-#include "protocol/messages.h"
+#include "rules/names.h"
 #include "server-sim/db.h"
 #include "server-sim/records.h"
 #include "server-sim/viewer/assets.h"
@@ -31,6 +31,12 @@ namespace {
 // rather than failing the whole answer.
 std::string dumpJson(const json& j) {
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+// A recorded end reason in words (an integer FastFiz never writes reads as "ended").
+std::string endReasonText(std::int64_t recorded) {
+  return std::string(
+      rules::endReasonName(rules::endReasonFromInt(recorded).value_or(rules::EndReason::kNone)));
 }
 
 // A positive decimal id that fits an int64, or nullopt (the API answers 400).
@@ -82,8 +88,7 @@ class Api {
            {"game_no", g.integer(2)},
            {"status", g.text(3)},
            {"winner", g.isNull(4) ? json(nullptr) : json(g.text(4))},
-           {"end_reason",
-            g.isNull(5) ? json(nullptr) : json(protocol::endReasonName(g.integer(5)))},
+           {"end_reason", g.isNull(5) ? json(nullptr) : json(endReasonText(g.integer(5)))},
            {"submissions", g.integer(6)}});
     }
     return Response::json(dumpJson(out));
@@ -100,24 +105,23 @@ class Api {
     g.args(id);
     if (!g.step()) return Response::jsonError(404, "no game " + std::to_string(id));
     const bool p1_is_agent1 = g.integer(5) == g.integer(12);
-    json out{
-        {"game_id", id},
-        {"match_id", g.integer(0)},
-        {"game_no", g.integer(1)},
-        {"status", g.text(2)},
-        {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
-        {"end_reason", g.isNull(4) ? json(nullptr) : json(protocol::endReasonName(g.integer(4)))},
-        {"players", json::array({{{"agent_id", g.integer(5)},
-                                  {"name", g.text(7)},
-                                  {"noise", p1_is_agent1 ? g.text(13) : g.text(14)}},
-                                 {{"agent_id", g.integer(6)},
-                                  {"name", g.text(8)},
-                                  {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
-        {"ruleset", g.text(9)},
-        {"clock", g.real(10)},
-        {"mode", g.text(11)},
-        {"states", json::array()},
-        {"shots", json::array()}};
+    json out{{"game_id", id},
+             {"match_id", g.integer(0)},
+             {"game_no", g.integer(1)},
+             {"status", g.text(2)},
+             {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
+             {"end_reason", g.isNull(4) ? json(nullptr) : json(endReasonText(g.integer(4)))},
+             {"players", json::array({{{"agent_id", g.integer(5)},
+                                       {"name", g.text(7)},
+                                       {"noise", p1_is_agent1 ? g.text(13) : g.text(14)}},
+                                      {{"agent_id", g.integer(6)},
+                                       {"name", g.text(8)},
+                                       {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
+             {"ruleset", g.text(9)},
+             {"clock", g.real(10)},
+             {"mode", g.text(11)},
+             {"states", json::array()},
+             {"shots", json::array()}};
     auto s = db.prepare(
         "SELECT id, seq, agent_id, state_json, time_left, time_left_opp, created_at FROM states "
         "WHERE game_id=?1 ORDER BY seq");
