@@ -23,6 +23,25 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The submission after an impossible one. A resubmission's thinking was charged already.
+rules::GameShot nextAttempt(RetryAction action, rules::GameShot shot, Player& player,
+                            const rules::GameState& state, const LocalGameOptions& options) {
+  switch (action) {
+    case RetryAction::kResubmit:
+      shot.time_spent = 0.0;
+      return shot;
+    case RetryAction::kDecideAgain: {
+      const auto t0 = std::chrono::steady_clock::now();
+      shot = player.decide(state, options.noise, Clock::fromState(state));
+      if (options.clock_seconds > 0.0) shot.time_spent = secondsSince(t0);
+      return shot;
+    }
+    case RetryAction::kConcede:
+      break;
+  }
+  return concession();
+}
+
 // The game loop shared by both entry points. `rng` has already drawn the rack (if any); it
 // feeds re-racks and re-spotting from here on.
 LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rng& rng,
@@ -57,8 +76,6 @@ LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rn
     int attempt = 0;
     for (;; ++attempt) {
       executed = shot;
-      if (attempt > 0) executed.time_spent = 0.0;  // the resubmission's thinking was charged
-      if (attempt > options.max_retries) executed = concession();
       if (rules::isShotRequired(state) && executed.decision != rules::Decision::kConcede) {
         options.noise.apply(executed.params, noise_rng);
       }
@@ -72,11 +89,13 @@ LocalGameResult playLoop(rules::GameState state, Player* players[2], physics::Rn
       }
       if (report.result == rules::ShotResult::kShotImpossible) {
         ++res.impossible[cur];
+        shot = nextAttempt(options.retry.afterImpossible(attempt + 1), shot, *players[cur], state,
+                           options);
         continue;
       }
       if (report.result == rules::ShotResult::kBadParams) {
         ++res.bad_params[cur];
-        if (attempt < options.max_retries) shot = concession();  // the server refuses it
+        shot = concession();  // the server refuses the same shot again
         continue;
       }
       break;

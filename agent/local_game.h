@@ -1,7 +1,7 @@
 // Games between two players in process, with no network: the referee (rules::executeShot),
 // the physics and the server's noise model (noise applied to the submitted parameters when the
-// state requires a shot, spec §11), FastFiz's resubmission rule (an impossible shot may be
-// resubmitted; after 10 retries the player concedes). For offline measurement and tests.
+// state requires a shot, spec §11) and the agents' RetryPolicy after an impossible or refused
+// shot. For offline measurement and tests.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "agent/player.h"
+#include "agent/retry_policy.h"
 #include "physics/noise.h"
 #include "rules/game.h"
 #include "rules/game_state.h"
@@ -41,8 +42,8 @@ struct LocalGameOptions {
   rules::GameType game = rules::GameType::kEightBall;
   rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
   physics::Noise noise = physics::Noise::fastfiz(1.0);
-  int max_shots = 400;   // submissions per game before it is called a draw
-  int max_retries = 10;  // resubmissions of an impossible or refused shot, then a concession
+  int max_shots = 400;  // submissions per game before it is called a draw
+  RetryPolicy retry;    // after SR_SHOT_IMPOSSIBLE and SR_BAD_PARAMS, as the agents do
   // s per player per game, as the server's clock: when > 0 the racked state starts with it, the
   // wall time of each decide() is charged as the submission's time_spent and an overrun loses
   // the game (GameEnd::kTimeLoss). 0: no clock (the state's clocks are left alone, nothing is

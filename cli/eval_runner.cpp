@@ -55,9 +55,9 @@ class Progress {
   int last_ = 0;
 };
 
-TurnLoss classify(const agent::ShotRecord& r) {
+TurnLoss classify(const agent::ShotRecord& r, const agent::RetryPolicy& retry) {
   if (r.timed_out) return TurnLoss::kTime;
-  if (r.decided.decision == rules::Decision::kConcede || r.attempts > 1 + 10 ||
+  if (r.decided.decision == rules::Decision::kConcede || r.attempts > retry.maxSubmissions() ||
       !r.report.physics_executed) {
     return TurnLoss::kConceded;
   }
@@ -245,12 +245,13 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       }
       return true;
     }
-    if (!lost[r.shooter]) s.first_loss = classify(r);
+    if (!lost[r.shooter]) s.first_loss = classify(r, lo.retry);
     if (r.report.physics_executed && !r.timed_out && r.state_before != nullptr) {
       const LossCause cause = lossCause(r, lo.ruleset);
       ++s.loss_causes[static_cast<int>(cause)];
       const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
-                               turnLossName(classify(r)) + "; " + lossCauseName(cause) + ")";
+                               turnLossName(classify(r, lo.retry)) + "; " + lossCauseName(cause) +
+                               ")";
       if (visit_previous[r.shooter]) {
         s.lost_positions.push_back(
             {"before lost " + what, rules::formatGameState(*visit_previous[r.shooter])});

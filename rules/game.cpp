@@ -58,7 +58,9 @@ bool isShotRequired(const GameState& s) {
   return !isTerminal(s) && !isDecisionTurnType(s.game_type, s.turn_type);
 }
 
-bool isDecisionAllowed(const GameState& s) { return !isShotRequired(s) && !isTerminal(s); }
+bool isDecisionAllowed(const GameState& s) {
+  return !isShotRequired(s) && !isTerminal(s);
+}
 
 bool isLegalTurnType(GameType g, TurnType t) {
   switch (t) {
@@ -97,8 +99,7 @@ GameState rackedState(GameType game, physics::Rng& rng) {
   return s;
 }
 
-ShotReport prepareShot(GameState& state, const GameShot& shot, Ruleset ruleset,
-                       physics::Rng& rng) {
+ShotReport prepareShot(GameState& state, const GameShot& shot, Ruleset ruleset, physics::Rng& rng) {
   // §10.2 step 1: every submission is charged, decisions and bad parameters included.
   if (shot.time_spent != 0.0 && state.time_left != 0.0) {
     state.time_left -= shot.time_spent;
@@ -126,9 +127,14 @@ RulesError applyVerdict(GameState& state, const Verdict& v, const physics::Table
   RulesError error = RulesError::kNone;
   if (v.respot != physics::kUnknownBall) {
     switch (physics::spotBall(state.table, v.respot, rng)) {
-      case physics::SpotError::kNone: break;
-      case physics::SpotError::kOutOfBounds: error = RulesError::kSpotOutOfBounds; break;
-      case physics::SpotError::kCouldNotSpot: error = RulesError::kCouldNotSpot; break;
+      case physics::SpotError::kNone:
+        break;
+      case physics::SpotError::kOutOfBounds:
+        error = RulesError::kSpotOutOfBounds;
+        break;
+      case physics::SpotError::kCouldNotSpot:
+        error = RulesError::kCouldNotSpot;
+        break;
     }
     if (error != RulesError::kNone) return error;
   }
@@ -144,6 +150,7 @@ ShotReport executeShot(GameState& state, const GameShot& shot, physics::Simulato
                        physics::Rng& rng, const ExecuteOptions& options) {
   const physics::TableState unplaced = state.table;
   ShotReport report = prepareShot(state, shot, options.ruleset, rng);
+  if (options.tables) options.tables->placed = options.tables->post_physics = state.table;
   if (!report.needs_physics) return report;
   report.needs_physics = false;
 
@@ -155,12 +162,14 @@ ShotReport executeShot(GameState& state, const GameShot& shot, physics::Simulato
   report.physics_executed = true;
   report.physics_error = out.error;
   report.precondition_bits = out.precondition_bits;
+  if (options.tables) options.tables->post_physics = table;
   if (!out.ok()) {
     // FastFiz leaves the cue placed and the balls possibly partly simulated (§16.6).
     state.table = options.on_impossible == FailureState::kFastFiz ? table : unplaced;
     report.result = ShotResult::kShotImpossible;
     return report;
   }
+  report.summary = out.summary;
   report.verdict = judgeShot(state, shot, out.summary, table, options.ruleset);
   report.error = applyVerdict(state, report.verdict, table, &rng);
   report.result = report.verdict.result;

@@ -7,8 +7,10 @@
 //   2. the physics   physics::Simulator::simulate on state.table (step 4);
 //   3. judgeShot     a pure function of (placed state, shot, shot summary, post-physics table)
 //                    that decides the result (§10.3–10.5); applyVerdict writes it into the state.
-// executeShot runs all three. The planner calls judgeShot per Monte-Carlo sample: it takes
-// no generator, allocates nothing and copies no table.
+// executeShot runs all three and reports everything a caller keeps of a submission (the
+// records' summary, the viewer's tables and events): the server, the viewer's replay, the
+// in-process games and the planner's decisions all go through it. The planner's Monte-Carlo
+// samples call judgeShot alone: it takes no generator, allocates nothing and copies no table.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +31,9 @@ bool isDecisionAllowed(const GameState& s);   // not shot required and not termi
 bool isDecisionTurnType(GameType g, TurnType t);
 bool isLegalTurnType(GameType g, TurnType t);  // what FastFiz's parser accepts for the game
 // The current player is "player A" (the one who broke first).
-inline bool currentPlayerIsA(const GameState& s) { return s.cur_player_started; }
+inline bool currentPlayerIsA(const GameState& s) {
+  return s.cur_player_started;
+}
 
 // FastFiz's side switch: the clocks swap with the outgoing player's time truncated towards zero
 // to whole seconds, curPlayerStarted and solids flip. 9-ball also swaps the foul counters.
@@ -43,22 +47,22 @@ GameState rackedState(GameType game, physics::Rng& rng);
 // Failures FastFiz signals by throwing a C string rather than by a ShotResult.
 enum class RulesError : std::uint8_t {
   kNone = 0,
-  kNoCase,          // a shot on a state with no shot case: "No case in preProcess of EightBallState"
-  kSpotOutOfBounds, // spotting failed: "Could not spot ball, ball out of bounds"
-  kCouldNotSpot,    // spotting failed: "Could not spot ball"
+  kNoCase,  // a shot on a state with no shot case: "No case in preProcess of EightBallState"
+  kSpotOutOfBounds,  // spotting failed: "Could not spot ball, ball out of bounds"
+  kCouldNotSpot,     // spotting failed: "Could not spot ball"
 };
 
 // What judgeShot decided about an executed shot. Everything is from the shooter's side.
 struct Verdict {
-  ShotResult result = ShotResult::kOk;  // kOkLostTurn iff switch_sides
+  ShotResult result = ShotResult::kOk;     // kOkLostTurn iff switch_sides
   TurnType turn_type = TurnType::kNormal;  // the next turn type
   bool switch_sides = false;
-  bool open_table = true;       // after the shot (8-ball)
-  bool shooter_solids = true;   // the shooter's group after the shot (8-ball, closed table)
+  bool open_table = true;      // after the shot (8-ball)
+  bool shooter_solids = true;  // the shooter's group after the shot (8-ball, closed table)
   bool foul = false;
-  bool legal_pocket = false;    // the shot earned another visit by pocketing (8-ball called)
-  bool game_over = false;       // turn_type == TT_WIN
-  bool shooter_wins = false;    // game_over and the shooter is the winner
+  bool legal_pocket = false;  // the shot earned another visit by pocketing (8-ball called)
+  bool game_over = false;     // turn_type == TT_WIN
+  bool shooter_wins = false;  // game_over and the shooter is the winner
   physics::BallId respot = physics::kUnknownBall;  // ball to spot on the foot spot, if any
   std::int8_t shooter_fouls = 0;  // 9-ball: the shooter's consecutive fouls after the shot
 };
@@ -71,7 +75,15 @@ struct ShotReport {
   bool physics_executed = false;         // the simulator ran (successfully or not)
   physics::ShotError physics_error = physics::ShotError::kNone;
   std::uint32_t precondition_bits = 0;
-  Verdict verdict;  // valid when the physics ran without error
+  Verdict verdict;               // valid when the physics ran without error
+  physics::ShotSummary summary;  // likewise: pocketed balls, first ball hit, rails, duration
+  bool simulated() const { return physics_executed && physics_error == physics::ShotError::kNone; }
+};
+
+// The tables around the physics, for a caller that draws or replays the shot.
+struct ShotTables {
+  physics::TableState placed;        // after stage 1: the cue placed, just before the strike
+  physics::TableState post_physics;  // after the physics, before the rules re-spot anything
 };
 
 // What the state holds after SR_SHOT_IMPOSSIBLE. FastFiz leaves the cue placed and the balls
@@ -83,6 +95,7 @@ enum class FailureState : std::uint8_t { kRollBack = 0, kFastFiz = 1 };
 struct ExecuteOptions {
   Ruleset ruleset = Ruleset::kFastFiz;  // 8-ball only; 9-ball has one ruleset
   physics::EventLog* log = nullptr;     // receives the shot's events when given
+  ShotTables* tables = nullptr;         // receives the tables around the physics when given
   FailureState on_impossible = FailureState::kRollBack;
 };
 
@@ -94,8 +107,7 @@ ShotReport executeShot(GameState& state, const GameShot& shot, physics::Simulato
 // Stage 1. Returns a report with needs_physics set when the cue is placed (if required) and
 // the shot is to be simulated on state.table; otherwise the submission is finished and
 // `state` is final.
-ShotReport prepareShot(GameState& state, const GameShot& shot, Ruleset ruleset,
-                       physics::Rng& rng);
+ShotReport prepareShot(GameState& state, const GameShot& shot, Ruleset ruleset, physics::Rng& rng);
 
 // Stage 3, pure. `placed` is the state prepareShot left (cue placed, time charged), `post` the
 // table after the physics. Needs only the summary, never the event list.

@@ -832,28 +832,16 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
     noise.apply(executed.params, nrng);
   }
 
-  // The rules in stages (as rules::executeShot), keeping the physics summary for the records.
   rules::ShotReport report;
   std::optional<physics::ShotSummary> summary;
   rules::GameState after = state;
   if (!concede) {
     physics::Rng rrng(mixSeed(seed, std::uint64_t(game_no), std::uint64_t(seq),
                               std::uint64_t(attempt), kRulesSalt));
-    report = rules::prepareShot(after, executed, ruleset, rrng);
-    if (report.needs_physics) {
-      physics::TableState table = after.table;
-      const physics::ShotOutcome out = sim.simulate(table, executed.params);
-      report.physics_executed = true;
-      report.physics_error = out.error;
-      if (!out.ok()) {
-        report.result = rules::ShotResult::kShotImpossible;
-      } else {
-        summary = out.summary;
-        report.verdict = rules::judgeShot(after, executed, out.summary, table, ruleset);
-        report.error = rules::applyVerdict(after, report.verdict, table, &rrng);
-        report.result = report.verdict.result;
-      }
-    }
+    rules::ExecuteOptions eo;
+    eo.ruleset = ruleset;
+    report = rules::executeShot(after, executed, sim, rrng, eo);
+    if (report.simulated()) summary = report.summary;
   }
 
   std::lock_guard<std::mutex> lock(mu_);

@@ -32,6 +32,7 @@ add_executable(ghostball_tests
   agent_zones_test.cpp
   agent_planner_test.cpp
   names_seeds_test.cpp
+  retry_policy_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2

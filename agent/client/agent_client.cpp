@@ -370,10 +370,16 @@ void AgentClient::onSubmitted(rules::GameShot shot,
       return;
     case protocol::SubmitStatus::kShotImpossibleResubmit:
       job_->answer.reset();
-      if (++job_->retries > options_.max_retries) {
-        submit(concession());
-      } else {
-        compute();
+      switch (options_.retry.afterImpossible(++job_->retries)) {
+        case RetryAction::kResubmit:
+          submit(shot);
+          return;
+        case RetryAction::kDecideAgain:
+          compute();
+          return;
+        case RetryAction::kConcede:
+          submit(concession());
+          return;
       }
       return;
     case protocol::SubmitStatus::kTimeExpired:

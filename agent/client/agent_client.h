@@ -13,7 +13,8 @@
 // Failures: a server that goes away (closed, reset, silent past the read deadline) is reconnected
 // to with exponential backoff; the client then asks get_shot again, and if the state it was
 // working on is still pending it carries on with it (or resubmits its answer). "Shot impossible,
-// resubmit" recomputes up to max_retries times, then concedes. A refused shot (bad_shot_params)
+// resubmit" follows the RetryPolicy (the same shot up to 10 times, then a concession, as FastFiz's
+// client; or the player decides again). A refused shot (bad_shot_params)
 // is answered with a concession; stale or foreign states are dropped.
 #pragma once
 
@@ -30,6 +31,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include "agent/player.h"
+#include "agent/retry_policy.h"
 #include "protocol/client_connection.h"
 
 namespace ghostball::agent {
@@ -44,7 +46,7 @@ struct AgentClientOptions {
   std::chrono::milliseconds poll_wait{30'000};  // get_shot long-poll limit
   double clock_margin = 1.0;                    // s kept in reserve for the round trip
   double max_think = 0.0;                       // s per decision at most (0: the clock decides)
-  int max_retries = 10;                         // resubmissions of an impossible shot
+  RetryPolicy retry;                            // after shot_impossible_resubmit
   int quit_after_games = 0;                     // stop after this many game_ended (0: never)
   std::chrono::milliseconds backoff_base{100};
   std::chrono::milliseconds backoff_cap{5'000};

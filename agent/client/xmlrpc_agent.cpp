@@ -140,11 +140,16 @@ struct XmlRpcAgent::Impl {
     Clock budget = Clock::fromState(state, o.clock_margin);
     if (o.max_think > 0.0 && budget.remainingSeconds() > o.max_think)
       budget = Clock::in(o.max_think);
-    const auto t0 = std::chrono::steady_clock::now();
-    rules::GameShot shot = player->decide(state, noise, budget);
-    const double think_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    shot.time_spent = think_ms / 1000.0;
+    rules::GameShot shot;
+    double think_ms = 0.0;
+    auto decide = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      shot = player->decide(state, noise, budget);
+      think_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      shot.time_spent = think_ms / 1000.0;
+    };
+    decide();
     for (int retries = 0; !stopped(); ++retries) {
       auto r = submit(game_id, state_id, shot);
       AgentEvent e;
@@ -183,10 +188,16 @@ struct XmlRpcAgent::Impl {
         fatal("the server refused a concession");
         return false;
       }
-      // AIBase::reComputeShot: the same shot again up to max_retries times, then a concession.
-      if (retries >= o.max_retries) {
-        shot = concession();
-        shot.time_spent = think_ms / 1000.0;
+      switch (o.retry.afterImpossible(retries + 1)) {
+        case RetryAction::kResubmit:
+          break;
+        case RetryAction::kDecideAgain:
+          decide();
+          break;
+        case RetryAction::kConcede:
+          shot = concession();
+          shot.time_spent = think_ms / 1000.0;
+          break;
       }
     }
     return true;

@@ -7,8 +7,9 @@
 //     get_shot(id, password) → nothing: sleep idle_sleep (FastFiz: 5 s)
 //                            → a state: parse state_info and noise_info (optional), decide,
 //     submit_shot(gameid, id, password, stateid, a b theta phi v cue_x cue_y, ball pocket
-//                 decision, timeSpent) → false (impossible after noise): resubmit the same shot,
-//                 up to max_retries times, then concede; a refused concession is fatal.
+//                 decision, timeSpent) → false (impossible after noise): as the RetryPolicy says
+//                 (by default the same shot up to 10 times, then concede); a refused concession
+//                 is fatal.
 //
 // XML-RPC faults, transport errors and answers of the wrong type (e.g. "No such shot!" where a
 // boolean was expected) are logged and the loop goes on, after a pause; "Bad password" stops the
@@ -28,6 +29,7 @@
 
 #include "agent/client/agent_client.h"
 #include "agent/player.h"
+#include "agent/retry_policy.h"
 
 namespace ghostball::agent {
 
@@ -42,7 +44,7 @@ struct XmlRpcAgentOptions {
   std::chrono::milliseconds request_timeout{10'000};
   double clock_margin = 1.0;       // s kept in reserve for the round trip
   double max_think = 0.0;          // s per decision at most (0: the clock decides)
-  int max_retries = 10;            // resubmissions of an impossible shot before conceding (AIBase)
+  RetryPolicy retry;               // after an impossible shot (AIBase::reComputeShot by default)
   std::string stop_file = "STOP";  // "" disables the check
 };
 

@@ -16,25 +16,29 @@ using nlohmann::json;
 ShotReplay replayShot(const rules::GameState& before, const rules::GameShot& executed,
                       rules::Ruleset ruleset) {
   ShotReplay r;
-  rules::GameState placed = before;
-  // The generator only feeds re-racks, which come from decisions, not from simulated shots.
+  rules::GameState after = before;
+  // The generator feeds re-racks and re-spots, which change nothing before or during the physics.
   physics::Rng rng(0);
-  const rules::ShotReport report = rules::prepareShot(placed, executed, ruleset, rng);
-  r.start = placed.table;
-  r.end = placed.table;
-  if (!report.needs_physics) {
+  physics::Simulator sim;
+  rules::ShotTables tables;
+  rules::ExecuteOptions options;
+  options.ruleset = ruleset;
+  options.log = &r.events;
+  options.tables = &tables;
+  const rules::ShotReport report = rules::executeShot(after, executed, sim, rng, options);
+  r.start = tables.placed;
+  r.end = tables.post_physics;
+  if (!report.physics_executed) {
     r.error = std::string("the rules ran no physics (result ") +
               std::string(rules::shotResultName(report.result)) +
               "; bad_params: the parameters or the cue placement are not allowed)";
     return r;
   }
-  physics::Simulator sim;
-  const physics::ShotOutcome out = sim.simulate(r.end, executed.params, &r.events);
-  if (!out.ok()) {
-    r.error = "the simulator failed: " + std::string(physics::shotErrorName(out.error));
+  if (!report.simulated()) {
+    r.error = "the simulator failed: " + std::string(physics::shotErrorName(report.physics_error));
     return r;
   }
-  r.summary = out.summary;
+  r.summary = report.summary;
   r.simulated = true;
   return r;
 }

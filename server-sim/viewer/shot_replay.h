@@ -24,7 +24,7 @@ struct ShotReplay {
   physics::ShotSummary summary;
 };
 
-// Runs rules::prepareShot (cue placement) and the simulator with the event log on.
+// Runs rules::executeShot (the pipeline every submission takes) with the event log on.
 ShotReplay replayShot(const rules::GameState& before, const rules::GameShot& executed,
                       rules::Ruleset ruleset);
 
