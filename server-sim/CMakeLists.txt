@@ -11,9 +11,15 @@ target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
 
+# The match engine: a match's game rules as pure functions (no sockets, SQL or threads).
+add_library(ghostball_match_engine match_engine.cpp)
+target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
+  ghostball_protocol_wire PRIVATE ghostball_warnings)
+
 add_library(ghostball_server db.cpp records.cpp password.cpp server.cpp bot.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_server PUBLIC ghostball_physics ghostball_rules ghostball_protocol
+target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
 # The replay viewer (issue 6): its page and scripts are embedded into the binary at build time.

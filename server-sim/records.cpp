@@ -51,15 +51,6 @@ double nowEpoch() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-const char* matchModeName(MatchMode m) {
-  return m == MatchMode::kWinOffBreak ? "win_off_break" : "normal";
-}
-std::optional<MatchMode> matchModeFromName(std::string_view s) {
-  if (s == "normal") return MatchMode::kNormal;
-  if (s == "win_off_break") return MatchMode::kWinOffBreak;
-  return std::nullopt;
-}
-
 namespace {
 
 physics::Noise noiseFromJson(const json& j, const char* field) {

@@ -29,6 +29,7 @@
 #include "rules/game_state.h"
 #include "rules/names.h"
 #include "server-sim/db.h"
+#include "server-sim/match_engine.h"
 
 namespace ghostball::server {
 
@@ -36,9 +37,6 @@ void createSchema(Db& db);
 double nowEpoch();  // wall clock, seconds since 1970
 
 // What a match plays. Agents are named (name, config "") and created as placeholders if new.
-enum class MatchMode : std::uint8_t { kNormal = 0, kWinOffBreak = 1 };
-const char* matchModeName(MatchMode m);
-std::optional<MatchMode> matchModeFromName(std::string_view s);
 
 struct MatchSpec {
   std::string agent1;

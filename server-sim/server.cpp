@@ -29,14 +29,6 @@ namespace {
 
 constexpr const char* kServerName = "ghostball-server/0.1.0";
 
-std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c,
-                      std::uint64_t salt) {
-  return physics::mixSeed(seed ^ salt, {a, b, c});
-}
-constexpr std::uint64_t kRackSalt = 0x5241434Bull;   // "RACK"
-constexpr std::uint64_t kNoiseSalt = 0x4E4F4953ull;  // "NOIS"
-constexpr std::uint64_t kRulesSalt = 0x52554C45ull;  // "RULE"
-
 json summaryJson(const physics::ShotSummary& s) {
   json pocketed = json::array();
   for (int i = 0; i < s.num_pocketed; ++i)
@@ -335,7 +327,7 @@ void Server::startMatch(std::int64_t match_id) {
       "FROM matches m WHERE id=?1");
   s.args(match_id);
   if (!s.step()) return;
-  MatchRt m;
+  LiveMatch m;
   m.id = match_id;
   m.agent[0] = s.integer(0);
   m.agent[1] = s.integer(1);
@@ -368,9 +360,9 @@ void Server::startMatch(std::int64_t match_id) {
       "AND st.seq=(SELECT MAX(seq) FROM states WHERE game_id=g.id)");
   g.args(match_id);
   std::vector<std::int64_t> resumed;
-  std::vector<GameRt*> resumed_states;
+  std::vector<LiveGame*> resumed_states;
   while (g.step()) {
-    auto rt = std::make_unique<GameRt>();
+    auto rt = std::make_unique<LiveGame>();
     rt->id = g.integer(0);
     rt->match_id = match_id;
     rt->game_no = static_cast<int>(g.integer(1));
@@ -391,7 +383,7 @@ void Server::startMatch(std::int64_t match_id) {
   g.run();
   // Submissions already recorded on a resumed state count as attempts, so a resubmission
   // after a restart draws fresh noise instead of repeating the pre-crash draw.
-  for (GameRt* rt : resumed_states) {
+  for (LiveGame* rt : resumed_states) {
     auto count = db_->prepare("SELECT COUNT(*) FROM shots WHERE state_id=?1");
     count.args(rt->state_id);
     if (count.step()) rt->attempts = static_cast<int>(count.integer(0));
@@ -413,17 +405,15 @@ void Server::startMatch(std::int64_t match_id) {
     if (game->match_id == match_id) announce(*game);
 }
 
-void Server::startGame(MatchRt& m) {
+void Server::startGame(LiveMatch& m) {
   const int game_no = m.games_done;
-  const bool agent1_breaks = m.mode == MatchMode::kWinOffBreak || game_no % 2 == 0;
-  auto g = std::make_unique<GameRt>();
+  const NewGame fresh = newGame(m, game_no);
+  auto g = std::make_unique<LiveGame>();
   g->match_id = m.id;
   g->game_no = game_no;
-  g->player[0] = agent1_breaks ? m.agent[0] : m.agent[1];
-  g->player[1] = agent1_breaks ? m.agent[1] : m.agent[0];
-  physics::Rng rng(mixSeed(m.seed, std::uint64_t(game_no), 0, 0, kRackSalt));
-  g->state = rules::rackedState(rules::GameType::kEightBall, rng);
-  g->state.time_left = g->state.time_left_opp = m.clock;
+  g->player[0] = fresh.player[0];
+  g->player[1] = fresh.player[1];
+  g->state = fresh.state;
   db_->prepare(
          "INSERT INTO games(match_id, game_no, player1, player2, status, started_at) "
          "VALUES(?1, ?2, ?3, ?4, 'playing', ?5)")
@@ -437,7 +427,7 @@ void Server::startGame(MatchRt& m) {
   games_[g->id] = std::move(g);
 }
 
-void Server::recordState(GameRt& g) {
+void Server::recordState(LiveGame& g) {
   const bool terminal = rules::isTerminal(g.state);
   db_->prepare(
          "INSERT INTO states(game_id, seq, agent_id, state_info, state_json, time_left, "
@@ -454,21 +444,21 @@ void Server::recordState(GameRt& g) {
 
 // Ends a game (within the caller's transaction), starts the match's next one if any. `g` is
 // destroyed; returns the id of the next game (0: none) for announce() after the commit.
-void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, rules::EndReason reason) {
+void Server::endGame(LiveGame& g, const GameOver& over) {
   db_->prepare(
          "UPDATE games SET status='finished', winner=?2, end_reason=?3, ended_at=?4 WHERE id=?1")
-      .args(g.id, winner, static_cast<int>(reason), nowEpoch())
+      .args(g.id, over.winner, static_cast<int>(over.reason), nowEpoch())
       .run();
   spdlog::info("game {} end: winner {}, end reason {} ({})", g.id,
-               winner ? std::to_string(*winner) : std::string("none"), static_cast<int>(reason),
-               rules::endReasonName(reason));
-  ended_unsent_.push_back(EndedNotice{g.id, {g.player[0], g.player[1]}, winner, reason});
+               over.winner ? std::to_string(*over.winner) : std::string("none"),
+               static_cast<int>(over.reason), rules::endReasonName(over.reason));
+  for (auto& notice : endedNotices(g, over)) ended_unsent_.push_back(std::move(notice));
   if (g.timer) g.timer->cancel();
   const auto match_id = g.match_id;
   games_.erase(g.id);  // g is gone
   auto it = matches_.find(match_id);
   if (it == matches_.end()) return;
-  MatchRt& m = it->second;
+  LiveMatch& m = it->second;
   ++m.games_done;
   if (m.games_done < m.games) {
     startGame(m);
@@ -482,23 +472,15 @@ void Server::endGame(GameRt& g, std::optional<std::int64_t> winner, rules::EndRe
 }
 
 void Server::sendEndedNotices() {
-  for (const EndedNotice& n : ended_unsent_) {
-    for (const auto player : n.player) {
-      auto a = agents_.find(player);
-      if (a == agents_.end()) continue;
-      for (auto* c : a->second.conns)
-        c->send(protocol::GameEnded{n.game_id, n.winner && *n.winner == player, n.reason});
-    }
+  for (const auto& [agent, notice] : ended_unsent_) {
+    auto a = agents_.find(agent);
+    if (a == agents_.end()) continue;
+    for (auto* c : a->second.conns) c->send(notice);
   }
   ended_unsent_.clear();
 }
 
-const physics::Noise& Server::noiseFor(const GameRt& g) const {
-  const MatchRt& m = matches_.at(g.match_id);
-  return g.toMove() == m.agent[0] ? m.noise[0] : m.noise[1];
-}
-
-protocol::PendingShot Server::handOut(GameRt& g) {
+protocol::PendingShot Server::handOut(LiveGame& g) {
   if (!g.handed_out) {
     g.handed_out = true;
     g.handed_at = Clock::now();
@@ -508,7 +490,7 @@ protocol::PendingShot Server::handOut(GameRt& g) {
   p.game_id = g.id;
   p.state_id = g.state_id;
   p.state_info = rules::formatGameState(g.state);
-  p.noise_info = physics::formatNoise(noiseFor(g));
+  p.noise_info = physics::formatNoise(noiseFor(matches_.at(g.match_id), g));
   p.state = g.state;
   const double elapsed = secondsSince(g.handed_at);
   p.clocks.time_left = g.state.time_left != 0.0 ? g.state.time_left - elapsed : 0.0;
@@ -516,8 +498,8 @@ protocol::PendingShot Server::handOut(GameRt& g) {
   return p;
 }
 
-Server::GameRt* Server::pendingFor(std::int64_t agent_id) {
-  GameRt* best = nullptr;
+Server::LiveGame* Server::pendingFor(std::int64_t agent_id) {
+  LiveGame* best = nullptr;
   for (auto& [id, g] : games_) {
     if (g->in_flight || g->toMove() != agent_id || rules::isTerminal(g->state)) continue;
     // A state already handed out first (its clock runs), then the oldest.
@@ -528,7 +510,7 @@ Server::GameRt* Server::pendingFor(std::int64_t agent_id) {
   return best;
 }
 
-void Server::announce(GameRt& g) {
+void Server::announce(LiveGame& g) {
   armTimer(g);
   auto& a = agents_[g.toMove()];
   while (!a.waiters.empty()) {
@@ -544,7 +526,7 @@ void Server::announce(GameRt& g) {
   for (auto* c : a.conns) c->send(protocol::YourTurn{g.id, g.state_id});
 }
 
-void Server::armTimer(GameRt& g) {
+void Server::armTimer(LiveGame& g) {
   if (!g.timer) g.timer = std::make_unique<asio::steady_timer>(io_);
   const double clock = g.state.time_left;
   Clock::time_point at;
@@ -572,33 +554,26 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = games_.find(game_id);
   if (it == games_.end()) return;
-  GameRt& g = *it->second;
+  LiveGame& g = *it->second;
   if (g.state_id != state_id || g.in_flight) return;  // moved on, or the submission decides
-  const auto loser = g.toMove();
-  const auto winner = loser == g.player[0] ? g.player[1] : g.player[0];
-  auto reason = rules::EndReason::kNone;
-  if (g.handed_out && g.state.time_left != 0.0 && secondsSince(g.handed_at) > g.state.time_left)
-    reason = rules::EndReason::kTime;
-  else if (!g.handed_out &&
-           Clock::now() >= g.pending_since + options_.unclaimed_grace +
-                               std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(std::max(0.0, g.state.time_left))))
-    reason = rules::EndReason::kCrashed;
-  if (reason == rules::EndReason::kNone) {
+  const PendingClock clock{g.handed_out, g.handed_out ? secondsSince(g.handed_at) : 0.0,
+                           secondsSince(g.pending_since)};
+  const auto over =
+      deadlinePassed(g, clock, std::chrono::duration<double>(options_.unclaimed_grace).count());
+  if (!over) {
     armTimer(g);
     return;
   }
-  spdlog::info(
-      "game {} state {}: agent {} {}", game_id, state_id, loser,
-      reason == rules::EndReason::kTime ? "lost on time" : "never collected its state (crashed)");
+  spdlog::info("game {} state {}: agent {} {}", game_id, state_id, g.toMove(),
+               over->reason == rules::EndReason::kTime ? "lost on time"
+                                                       : "never collected its state (crashed)");
   try {
     Db::Tx tx(*db_);
     const auto next_match = g.match_id;
-    endGame(g, winner, reason);
+    endGame(g, *over);
     tx.commit();
     sendEndedNotices();
-    for (auto& [id, game] : games_)
-      if (game->match_id == next_match && game->seq == 0 && !game->handed_out) announce(*game);
+    announceNextGame(next_match);
   } catch (const std::exception& e) {
     ended_unsent_.clear();
     spdlog::error("game {}: recording a timeout failed: {}", game_id, e.what());
@@ -700,7 +675,7 @@ void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::Ge
     return;
   }
   const auto agent = conn->agent_id_.load();
-  if (GameRt* g = pendingFor(agent)) {
+  if (LiveGame* g = pendingFor(agent)) {
     conn->send(protocol::GetShotResult{req.id, handOut(*g)});
     return;
   }
@@ -757,7 +732,7 @@ void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
       conn->reject(req.id, ErrorCode::kNoSuchShot, "No such shot!");
       return;
     }
-    GameRt& g = *it->second;
+    LiveGame& g = *it->second;
     if (g.player[0] != agent && g.player[1] != agent) {
       conn->reject(
           req.id, ErrorCode::kNotYourGame,
@@ -796,12 +771,8 @@ void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
 void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
                           std::int64_t agent_id, double time_spent) {
   thread_local physics::Simulator sim;
-  rules::GameState state;
-  physics::Noise noise;
-  rules::Ruleset ruleset{};
-  MatchMode mode{};
-  std::uint64_t seed = 0;
-  int game_no = 0, seq = 0, attempt = 0;
+  MatchSetup match;
+  GameInPlay game;
   {
     std::lock_guard<std::mutex> lock(mu_);
     auto it = games_.find(req.game_id);
@@ -809,40 +780,11 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
       conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
       return;
     }
-    GameRt& g = *it->second;
-    const MatchRt& m = matches_.at(g.match_id);
-    state = g.state;
-    noise = noiseFor(g);
-    ruleset = m.ruleset;
-    mode = m.mode;
-    seed = m.seed;
-    game_no = g.game_no;
-    seq = g.seq;
-    attempt = g.attempts++;
+    match = matches_.at(it->second->match_id);
+    game = *it->second;
+    ++it->second->attempts;
   }
-
-  rules::GameShot shot = req.shot;
-  shot.time_spent = time_spent;
-  const bool concede = shot.decision == rules::Decision::kConcede;
-  const bool shot_required = rules::isShotRequired(state);
-  rules::GameShot executed = shot;
-  if (shot_required && !concede) {
-    physics::Rng nrng(mixSeed(seed, std::uint64_t(game_no), std::uint64_t(seq),
-                              std::uint64_t(attempt), kNoiseSalt));
-    noise.apply(executed.params, nrng);
-  }
-
-  rules::ShotReport report;
-  std::optional<physics::ShotSummary> summary;
-  rules::GameState after = state;
-  if (!concede) {
-    physics::Rng rrng(mixSeed(seed, std::uint64_t(game_no), std::uint64_t(seq),
-                              std::uint64_t(attempt), kRulesSalt));
-    rules::ExecuteOptions eo;
-    eo.ruleset = ruleset;
-    report = rules::executeShot(after, executed, sim, rrng, eo);
-    if (report.simulated()) summary = report.summary;
-  }
+  const SubmitStep step = submit(match, game, req.shot, time_spent, sim);
 
   std::lock_guard<std::mutex> lock(mu_);
   auto it = games_.find(req.game_id);
@@ -850,92 +792,65 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
     conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
     return;
   }
-  GameRt& g = *it->second;
+  LiveGame& g = *it->second;
   g.in_flight = false;
-  const std::int64_t opponent = agent_id == g.player[0] ? g.player[1] : g.player[0];
-  const std::string_view result = concede ? "concede"
-                                  : report.error != rules::RulesError::kNone
-                                      ? "rules_error"
-                                      : rules::shotResultName(report.result);
   try {
     Db::Tx tx(*db_);
-    const bool ran = shot_required && !concede;
-    db_->prepare(
-           "INSERT INTO shots(game_id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, "
-           "nphi, nv, cue_x, cue_y, ball, pocket, decision, time_spent_client, time_spent, result, "
-           "foul, summary, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
-           "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)")
-        .args(g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
-              shot.params.phi, shot.params.v,
-              ran ? std::optional<double>(executed.params.a) : std::nullopt,
-              ran ? std::optional<double>(executed.params.b) : std::nullopt,
-              ran ? std::optional<double>(executed.params.theta) : std::nullopt,
-              ran ? std::optional<double>(executed.params.phi) : std::nullopt,
-              ran ? std::optional<double>(executed.params.v) : std::nullopt, shot.cue_x, shot.cue_y,
-              int(shot.ball), int(shot.pocket), int(shot.decision), req.shot.time_spent, time_spent,
-              result, report.verdict.foul ? 1 : 0,
-              summary ? std::optional<std::string>(summaryJson(*summary).dump()) : std::nullopt,
-              nowEpoch())
-        .run();
-    spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, result,
-                 report.verdict.foul ? ", foul" : "", time_spent);
-
+    recordShot(g, agent_id, step.record);
     const auto match_id = g.match_id;
     std::int64_t announce_game = 0;  // the game whose new state is pending after the commit
-    protocol::SubmitStatus status = protocol::SubmitStatus::kAccepted;
-    std::optional<Error> error;
-    if (concede) {
-      endGame(g, opponent, rules::EndReason::kConceded);
-    } else if (report.error != rules::RulesError::kNone) {
-      error = Error{ErrorCode::kInternalError, "the rules could not complete the shot"};
-    } else {
-      switch (report.result) {
-        case rules::ShotResult::kBadParams:
-          error = Error{ErrorCode::kBadShotParams, "Bad shot information received!"};
-          break;
-        case rules::ShotResult::kShotImpossible:
-          status = protocol::SubmitStatus::kShotImpossibleResubmit;
-          break;
-        case rules::ShotResult::kTimeout:
-          status = protocol::SubmitStatus::kTimeExpired;
-          endGame(g, opponent, rules::EndReason::kTime);
-          break;
-        case rules::ShotResult::kOk:
-        case rules::ShotResult::kOkLostTurn: {
-          const bool lost_turn = report.result == rules::ShotResult::kOkLostTurn;
-          g.state = after;
-          ++g.seq;
-          recordState(g);
-          if (rules::isTerminal(g.state)) {
-            // The current player of a TT_WIN state is the winner.
-            endGame(g, g.toMove(), lost_turn ? rules::EndReason::kLost : rules::EndReason::kWon);
-          } else if (mode == MatchMode::kWinOffBreak && lost_turn) {
-            endGame(g, std::nullopt, rules::EndReason::kOffBreakTest);
-          } else {
-            announce_game = g.id;
-          }
-          break;
-        }
-      }
+    if (step.next_state) {
+      g.state = *step.next_state;
+      ++g.seq;
+      recordState(g);
+      if (!step.over) announce_game = g.id;
     }
+    if (step.over) endGame(g, *step.over);  // g is gone
     tx.commit();
     sendEndedNotices();
     if (announce_game != 0) {
       announce(*games_.at(announce_game));
-    } else {
-      // A game just ended: the match's next game (if any) is pending now.
-      for (auto& [id, game] : games_)
-        if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
+    } else if (step.over) {
+      announceNextGame(match_id);
     }
-    if (error)
-      conn->reject(protocol::ErrorResponse{req.id, *error});
+    if (step.error)
+      conn->reject(protocol::ErrorResponse{req.id, *step.error});
     else
-      conn->send(protocol::SubmitShotResult{req.id, status});
+      conn->send(protocol::SubmitShotResult{req.id, step.status});
   } catch (const std::exception& e) {
     ended_unsent_.clear();
     spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
     conn->reject(req.id, ErrorCode::kInternalError, "database failure");
   }
+}
+
+void Server::recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r) {
+  const rules::GameShot& shot = r.intended;
+  const auto executed = [&](double physics::ShotParams::*field) {
+    return r.executed ? std::optional<double>((*r.executed).*field) : std::nullopt;
+  };
+  db_->prepare(
+         "INSERT INTO shots(game_id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, "
+         "nphi, nv, cue_x, cue_y, ball, pocket, decision, time_spent_client, time_spent, result, "
+         "foul, summary, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+         "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)")
+      .args(g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
+            shot.params.phi, shot.params.v, executed(&physics::ShotParams::a),
+            executed(&physics::ShotParams::b), executed(&physics::ShotParams::theta),
+            executed(&physics::ShotParams::phi), executed(&physics::ShotParams::v), shot.cue_x,
+            shot.cue_y, int(shot.ball), int(shot.pocket), int(shot.decision), r.time_spent_client,
+            r.time_spent, r.result, r.foul ? 1 : 0,
+            r.summary ? std::optional<std::string>(summaryJson(*r.summary).dump()) : std::nullopt,
+            nowEpoch())
+      .run();
+  spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, r.result,
+               r.foul ? ", foul" : "", r.time_spent);
+}
+
+// A game just ended: the match's next game (if any) is pending now.
+void Server::announceNextGame(std::int64_t match_id) {
+  for (auto& [id, game] : games_)
+    if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,19 +3,14 @@
 // connection); a worker pool runs everything slow — password hashing, simulations, database
 // transactions — so neither a simulation nor a disk write blocks the network.
 //
-// Game model, as FastFiz's server:
-//  * a match is N games between two agents; game k is broken by agent1 when k is even, agent2
-//    when odd (win_off_break: agent1 breaks every game, and any lost turn ends the game, end
-//    reason 7, no winner: the thesis's off-break test against a partner that never shoots);
+// The game rules of a match (who breaks, noise, what a submission does, when a deadline has
+// passed) are the match engine's (match_engine.h); the server adds what needs a clock or a
+// socket:
 //  * every pending state has a global state id; get_shot hands it out and stamps the time; the
 //    clock runs from that moment, and submit_shot charges the server's measurement (the
 //    client's time_spent is recorded only);
-//  * noise (the current player's, seeded per match, game, state and attempt) is applied only
-//    when the state requires a shot; intended and executed parameters are both recorded;
-//  * SR_SHOT_IMPOSSIBLE: nothing is kept, the same state stays pending, the clock runs on;
-//    SR_BAD_PARAMS: bad_shot_params, likewise; SR_TIMEOUT or a deadline timer: loss on time
-//    (reason 3); a concession ends the game at once (reason 8); a state nobody collects within
-//    its clock + unclaimed_grace: the agent's loss as crashed (reason 4);
+//  * a deadline timer per pending state: loss on time, or crashed for a state nobody collects
+//    within its clock + unclaimed_grace;
 //  * every transition is one SQLite transaction, so after kill -9 a restart on the same file
 //    resumes every unfinished game from its last recorded state with the recorded clocks.
 #pragma once
@@ -44,6 +39,7 @@
 #include "rules/game_state.h"
 #include "rules/names.h"
 #include "server-sim/db.h"
+#include "server-sim/match_engine.h"
 #include "server-sim/password.h"
 #include "server-sim/records.h"
 
@@ -117,61 +113,40 @@ class Server {
     protocol::RequestId request_id;
     std::shared_ptr<asio::steady_timer> timer;
   };
-  struct AgentRt {
+  struct AgentLinks {
     std::set<ConnHandler*> conns;  // registered connections (for notices)
     std::vector<Waiter> waiters;   // long polls, oldest first
   };
-  struct MatchRt {
-    std::int64_t id = 0;
-    std::int64_t agent[2] = {0, 0};  // agent1, agent2
-    int games = 0;
+  struct LiveMatch : MatchSetup {
     int games_done = 0;
-    rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
-    physics::Noise noise[2];  // agent1's, agent2's
-    double clock = 0.0;
-    MatchMode mode = MatchMode::kNormal;
-    std::uint64_t seed = 0;
   };
-  struct GameRt {
-    std::int64_t id = 0;
-    std::int64_t match_id = 0;
-    int game_no = 0;
-    std::int64_t player[2] = {0, 0};  // player[0] broke ("player A")
-    rules::GameState state;
-    std::int64_t state_id = 0;
-    int seq = 0;
-    int attempts = 0;  // submissions on this state (seeds the noise)
-    int shots_by_player2 = 0;
+  // A game in play with its timing: when its pending state was recorded and handed out.
+  struct LiveGame : GameInPlay {
     bool handed_out = false;
     Clock::time_point handed_at{};
     Clock::time_point pending_since{};
     bool in_flight = false;  // a submission is being simulated
     std::unique_ptr<asio::steady_timer> timer;
-    std::int64_t toMove() const { return state.cur_player_started ? player[0] : player[1]; }
   };
 
   // Everything below runs with mu_ held.
   void recover();
   void pickUpScheduled();
   void startMatch(std::int64_t match_id);
-  void startGame(MatchRt& m);   // within a transaction
-  void recordState(GameRt& g);  // within a transaction
-  void endGame(GameRt& g, std::optional<std::int64_t> winner, rules::EndReason reason);  // in a tx
-  void announce(GameRt& g);  // after commit: long polls, your_turn, the deadline timer
-  void armTimer(GameRt& g);
+  void startGame(LiveMatch& m);                     // within a transaction
+  void recordState(LiveGame& g);                    // within a transaction
+  void endGame(LiveGame& g, const GameOver& over);  // within a transaction
+  void announce(LiveGame& g);  // after commit: long polls, your_turn, the deadline timer
+  void armTimer(LiveGame& g);
   void onDeadline(std::int64_t game_id, std::int64_t state_id);
-  protocol::PendingShot handOut(GameRt& g);
-  GameRt* pendingFor(std::int64_t agent_id);
-  const physics::Noise& noiseFor(const GameRt& g) const;
+  protocol::PendingShot handOut(LiveGame& g);
+  LiveGame* pendingFor(std::int64_t agent_id);
   // game_ended notices wait for their transaction's commit: an agent is never told of a game
   // end that a crash before the commit would lose (the game would resume after a restart).
-  struct EndedNotice {
-    std::int64_t game_id = 0;
-    std::int64_t player[2] = {0, 0};
-    std::optional<std::int64_t> winner;
-    rules::EndReason reason = rules::EndReason::kNone;
-  };
-  void sendEndedNotices();  // after commit
+  using EndedNotice = std::pair<std::int64_t, protocol::GameEnded>;  // to an agent
+  void sendEndedNotices();                                           // after commit
+  void announceNextGame(std::int64_t match_id);  // after commit, when a game of it ended
+  void recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r);  // within a tx
   void dropConn(ConnHandler* conn, std::int64_t agent_id);
   nlohmann::json adminLocked(const std::string& command, const nlohmann::json& args);
 
@@ -196,9 +171,9 @@ class Server {
   std::mutex mu_;
   std::vector<EndedNotice> ended_unsent_;  // games ended in the open transaction
   std::unique_ptr<Db> db_;
-  std::map<std::int64_t, AgentRt> agents_;
-  std::map<std::int64_t, MatchRt> matches_;
-  std::map<std::int64_t, std::unique_ptr<GameRt>> games_;  // games being played
+  std::map<std::int64_t, AgentLinks> agents_;
+  std::map<std::int64_t, LiveMatch> matches_;
+  std::map<std::int64_t, std::unique_ptr<LiveGame>> games_;  // games being played
   std::set<std::shared_ptr<ConnHandler>> conns_;
 };
 

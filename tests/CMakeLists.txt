@@ -33,12 +33,13 @@ add_executable(ghostball_tests
   agent_planner_test.cpp
   names_seeds_test.cpp
   retry_policy_test.cpp
+  match_engine_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
   ghostball_warnings)
 target_link_libraries(ghostball_tests PRIVATE ghostball_protocol)
-target_link_libraries(ghostball_tests PRIVATE ghostball_agent)
+target_link_libraries(ghostball_tests PRIVATE ghostball_agent ghostball_match_engine)
 # The end-to-end agent test runs `ghostball match` (a server and two agent processes).
 target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_CLI_BIN="$<TARGET_FILE:ghostball>")
 # The reconnect test runs ghostball-server and two ghostball-agent processes itself.
