@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "server-sim/game_store.h"
 #include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
@@ -199,7 +200,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     Db database(db);
-    createSchema(database);
+    migrateSchema(database);
     if (cm->parsed()) {
       json j = matchJson(margs);
       j["agents"] = json::array({a1, a2});

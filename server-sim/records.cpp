@@ -9,44 +9,6 @@ namespace ghostball::server {
 
 using nlohmann::json;
 
-void createSchema(Db& db) {
-  db.exec(R"SQL(
-CREATE TABLE IF NOT EXISTS agents(
-  id INTEGER PRIMARY KEY, name TEXT NOT NULL, config TEXT NOT NULL DEFAULT '',
-  owner TEXT NOT NULL DEFAULT '', pwhash TEXT, created_at REAL NOT NULL, UNIQUE(name, config));
-CREATE TABLE IF NOT EXISTS tournaments(
-  id INTEGER PRIMARY KEY, name TEXT NOT NULL, games_per_match INTEGER NOT NULL,
-  created_at REAL NOT NULL);
-CREATE TABLE IF NOT EXISTS matches(
-  id INTEGER PRIMARY KEY, tournament_id INTEGER REFERENCES tournaments(id),
-  agent1 INTEGER NOT NULL REFERENCES agents(id), agent2 INTEGER NOT NULL REFERENCES agents(id),
-  games INTEGER NOT NULL, game_type INTEGER NOT NULL DEFAULT 1, ruleset TEXT NOT NULL,
-  noise1 TEXT NOT NULL, noise2 TEXT NOT NULL, clock REAL NOT NULL, mode TEXT NOT NULL,
-  seed INTEGER NOT NULL, status TEXT NOT NULL, created_at REAL NOT NULL, finished_at REAL);
-CREATE TABLE IF NOT EXISTS games(
-  id INTEGER PRIMARY KEY, match_id INTEGER NOT NULL REFERENCES matches(id),
-  game_no INTEGER NOT NULL, player1 INTEGER NOT NULL, player2 INTEGER NOT NULL,
-  status TEXT NOT NULL, winner INTEGER, end_reason INTEGER, started_at REAL NOT NULL,
-  ended_at REAL, UNIQUE(match_id, game_no));
-CREATE TABLE IF NOT EXISTS states(
-  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id), seq INTEGER NOT NULL,
-  agent_id INTEGER, state_info TEXT NOT NULL, state_json TEXT NOT NULL,
-  time_left REAL NOT NULL, time_left_opp REAL NOT NULL, created_at REAL NOT NULL,
-  UNIQUE(game_id, seq));
-CREATE TABLE IF NOT EXISTS shots(
-  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id),
-  state_id INTEGER NOT NULL REFERENCES states(id), agent_id INTEGER NOT NULL,
-  a REAL, b REAL, theta REAL, phi REAL, v REAL,
-  na REAL, nb REAL, ntheta REAL, nphi REAL, nv REAL,
-  cue_x REAL, cue_y REAL, ball INTEGER, pocket INTEGER, decision INTEGER,
-  time_spent_client REAL, time_spent REAL, result TEXT NOT NULL, foul INTEGER NOT NULL DEFAULT 0,
-  summary TEXT, created_at REAL NOT NULL);
-CREATE INDEX IF NOT EXISTS shots_game ON shots(game_id);
-CREATE INDEX IF NOT EXISTS states_game ON states(game_id);
-CREATE INDEX IF NOT EXISTS games_match ON games(match_id);
-)SQL");
-}
-
 double nowEpoch() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }

@@ -33,7 +33,6 @@
 
 namespace ghostball::server {
 
-void createSchema(Db& db);
 double nowEpoch();  // wall clock, seconds since 1970
 
 // What a match plays. Agents are named (name, config "") and created as placeholders if new.

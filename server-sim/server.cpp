@@ -29,20 +29,6 @@ namespace {
 
 constexpr const char* kServerName = "ghostball-server/0.1.0";
 
-json summaryJson(const physics::ShotSummary& s) {
-  json pocketed = json::array();
-  for (int i = 0; i < s.num_pocketed; ++i)
-    pocketed.push_back({{"ball", int(s.pocketed[std::size_t(i)].ball)},
-                        {"pocket", int(s.pocketed[std::size_t(i)].pocket)}});
-  return {{"pocketed", pocketed},
-          {"first_ball_hit", int(s.first_collision_ball2)},
-          {"rail_contacts", s.rail_contacts},
-          {"rail_contacts_after_first_contact", s.rail_contacts_after_first_contact},
-          {"scratch", s.scratch},
-          {"events", s.num_events},
-          {"duration", s.duration}};
-}
-
 struct AdminError {
   Error error;
 };
@@ -171,8 +157,7 @@ Server::~Server() {
 std::optional<Error> Server::start() {
   if (started_) return Error{ErrorCode::kBusy, "server already started"};
   try {
-    db_ = std::make_unique<Db>(options_.db_path);
-    createSchema(*db_);
+    store_ = std::make_unique<GameStore>(options_.db_path);
   } catch (const std::exception& e) {
     return Error{ErrorCode::kInternalError, e.what()};
   }
@@ -266,7 +251,7 @@ void Server::stop() {
   }
   listener_.reset();
   poll_timer_.reset();
-  db_.reset();
+  store_.reset();
   spdlog::info("ghostball-server stopped");
 }
 
@@ -302,101 +287,46 @@ std::size_t Server::activeGames() {
 // Matches and games (mu_ held)
 
 void Server::recover() {
-  auto m = db_->prepare("SELECT id FROM matches WHERE status='running' ORDER BY id");
-  std::vector<std::int64_t> running;
-  while (m.step()) running.push_back(m.integer(0));
-  for (auto id : running) startMatch(id);
+  for (auto id : store_->matchIds("running")) startMatch(id);
   pickUpScheduled();
 }
 
 void Server::pickUpScheduled() {
-  std::vector<std::int64_t> ids;
-  {
-    auto s = db_->prepare("SELECT id FROM matches WHERE status='scheduled' ORDER BY id");
-    while (s.step()) ids.push_back(s.integer(0));
-  }
-  for (auto id : ids) startMatch(id);
+  for (auto id : store_->matchIds("scheduled")) startMatch(id);
 }
 
 // Loads a scheduled or running match and makes sure its current game is in play.
 void Server::startMatch(std::int64_t match_id) {
   if (matches_.count(match_id)) return;
-  auto s = db_->prepare(
-      "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, seed, status, "
-      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
-      "FROM matches m WHERE id=?1");
-  s.args(match_id);
-  if (!s.step()) return;
-  LiveMatch m;
-  m.id = match_id;
-  m.agent[0] = s.integer(0);
-  m.agent[1] = s.integer(1);
-  m.games = static_cast<int>(s.integer(2));
-  m.ruleset = rules::rulesetFromName(s.text(3)).value_or(rules::Ruleset::kFastFiz);
-  auto n1 = physics::parseNoise(s.text(4));
-  auto n2 = physics::parseNoise(s.text(5));
-  m.noise[0] = n1 ? n1.value() : physics::Noise::none();
-  m.noise[1] = n2 ? n2.value() : physics::Noise::none();
-  m.clock = s.real(6);
-  m.mode = matchModeFromName(s.text(7)).value_or(MatchMode::kNormal);
-  m.seed = static_cast<std::uint64_t>(s.integer(8));
-  const std::string status = s.text(9);
-  m.games_done = static_cast<int>(s.integer(10));
-  s.run();
-
-  Db::Tx tx(*db_);
-  if (status == "scheduled") {
-    db_->prepare("UPDATE matches SET status='running' WHERE id=?1").args(match_id).run();
+  auto stored = store_->loadMatch(match_id);
+  if (!stored) return;
+  Db::Tx tx = store_->transaction();
+  if (stored->status == "scheduled") {
+    store_->markMatchRunning(match_id);
+    const MatchSetup& m = stored->setup;
     spdlog::info("match {} start: agent {} vs agent {}, {} games, {} rules, clock {} s, {}",
                  match_id, m.agent[0], m.agent[1], m.games, rules::rulesetName(m.ruleset), m.clock,
                  matchModeName(m.mode));
   }
-  auto& mref = matches_[match_id] = m;
+  LiveMatch& match = matches_[match_id];
+  static_cast<MatchSetup&>(match) = stored->setup;
+  match.games_done = stored->games_done;
   // An unfinished game resumes from its last recorded state, with the recorded clocks.
-  auto g = db_->prepare(
-      "SELECT g.id, g.game_no, g.player1, g.player2, st.id, st.seq, st.state_json "
-      "FROM games g JOIN states st ON st.game_id=g.id "
-      "WHERE g.match_id=?1 AND g.status='playing' "
-      "AND st.seq=(SELECT MAX(seq) FROM states WHERE game_id=g.id)");
-  g.args(match_id);
-  std::vector<std::int64_t> resumed;
-  std::vector<LiveGame*> resumed_states;
-  while (g.step()) {
+  bool resumed = false;
+  for (GameInPlay& play : store_->gamesInPlay(match_id)) {
     auto rt = std::make_unique<LiveGame>();
-    rt->id = g.integer(0);
-    rt->match_id = match_id;
-    rt->game_no = static_cast<int>(g.integer(1));
-    rt->player[0] = g.integer(2);
-    rt->player[1] = g.integer(3);
-    rt->state_id = g.integer(4);
-    rt->seq = static_cast<int>(g.integer(5));
-    auto st = protocol::gameStateFromJson(json::parse(g.text(6)));
-    if (!st) throw std::runtime_error("game " + std::to_string(rt->id) + ": bad recorded state");
-    rt->state = st.value();
+    static_cast<GameInPlay&>(*rt) = std::move(play);
     rt->pending_since = Clock::now();
-    resumed_states.push_back(rt.get());
     spdlog::info("game {} resumed at state {} (clocks {} / {})", rt->id, rt->state_id,
                  rt->state.time_left, rt->state.time_left_opp);
-    resumed.push_back(rt->id);
+    resumed = true;
     games_[rt->id] = std::move(rt);
   }
-  g.run();
-  // Submissions already recorded on a resumed state count as attempts, so a resubmission
-  // after a restart draws fresh noise instead of repeating the pre-crash draw.
-  for (LiveGame* rt : resumed_states) {
-    auto count = db_->prepare("SELECT COUNT(*) FROM shots WHERE state_id=?1");
-    count.args(rt->state_id);
-    if (count.step()) rt->attempts = static_cast<int>(count.integer(0));
-    count.run();
-  }
-  std::vector<std::int64_t> fresh;
-  if (resumed.empty()) {
-    if (mref.games_done < mref.games) {
-      startGame(mref);
+  if (!resumed) {
+    if (match.games_done < match.games) {
+      startGame(match);
     } else {
-      db_->prepare("UPDATE matches SET status='finished', finished_at=?2 WHERE id=?1")
-          .args(match_id, nowEpoch())
-          .run();
+      store_->markMatchFinished(match_id);
       matches_.erase(match_id);
     }
   }
@@ -414,12 +344,7 @@ void Server::startGame(LiveMatch& m) {
   g->player[0] = fresh.player[0];
   g->player[1] = fresh.player[1];
   g->state = fresh.state;
-  db_->prepare(
-         "INSERT INTO games(match_id, game_no, player1, player2, status, started_at) "
-         "VALUES(?1, ?2, ?3, ?4, 'playing', ?5)")
-      .args(m.id, game_no, g->player[0], g->player[1], nowEpoch())
-      .run();
-  g->id = db_->lastInsertId();
+  g->id = store_->insertGame(m.id, fresh);
   g->seq = 0;
   recordState(*g);
   spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}", g->id, m.id,
@@ -428,15 +353,7 @@ void Server::startGame(LiveMatch& m) {
 }
 
 void Server::recordState(LiveGame& g) {
-  const bool terminal = rules::isTerminal(g.state);
-  db_->prepare(
-         "INSERT INTO states(game_id, seq, agent_id, state_info, state_json, time_left, "
-         "time_left_opp, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")
-      .args(g.id, g.seq, terminal ? std::optional<std::int64_t>() : g.toMove(),
-            rules::formatGameState(g.state), protocol::gameStateToJson(g.state).dump(),
-            g.state.time_left, g.state.time_left_opp, nowEpoch())
-      .run();
-  g.state_id = db_->lastInsertId();
+  g.state_id = store_->insertState(g);
   g.handed_out = false;
   g.pending_since = Clock::now();
   g.attempts = 0;
@@ -445,10 +362,7 @@ void Server::recordState(LiveGame& g) {
 // Ends a game (within the caller's transaction), starts the match's next one if any. `g` is
 // destroyed; returns the id of the next game (0: none) for announce() after the commit.
 void Server::endGame(LiveGame& g, const GameOver& over) {
-  db_->prepare(
-         "UPDATE games SET status='finished', winner=?2, end_reason=?3, ended_at=?4 WHERE id=?1")
-      .args(g.id, over.winner, static_cast<int>(over.reason), nowEpoch())
-      .run();
+  store_->finishGame(g.id, over);
   spdlog::info("game {} end: winner {}, end reason {} ({})", g.id,
                over.winner ? std::to_string(*over.winner) : std::string("none"),
                static_cast<int>(over.reason), rules::endReasonName(over.reason));
@@ -463,9 +377,7 @@ void Server::endGame(LiveGame& g, const GameOver& over) {
   if (m.games_done < m.games) {
     startGame(m);
   } else {
-    db_->prepare("UPDATE matches SET status='finished', finished_at=?2 WHERE id=?1")
-        .args(match_id, nowEpoch())
-        .run();
+    store_->markMatchFinished(match_id);
     spdlog::info("match {} end: {} games played", match_id, m.games_done);
     matches_.erase(it);
   }
@@ -568,7 +480,7 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
                over->reason == rules::EndReason::kTime ? "lost on time"
                                                        : "never collected its state (crashed)");
   try {
-    Db::Tx tx(*db_);
+    Db::Tx tx = store_->transaction();
     const auto next_match = g.match_id;
     endGame(g, *over);
     tx.commit();
@@ -615,11 +527,9 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
       std::optional<std::string> hash;
       {
         std::lock_guard<std::mutex> lock(mu_);
-        auto s = db_->prepare("SELECT id, pwhash FROM agents WHERE name=?1 AND config=?2");
-        s.args(req.name, req.config);
-        if (s.step()) {
-          id = s.integer(0);
-          if (!s.isNull(1)) hash = s.text(1);
+        if (auto login = store_->agentLogin(req.name, req.config)) {
+          id = login->id;
+          hash = login->pwhash;
         }
       }
       if (hash) {
@@ -630,23 +540,15 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
       } else {
         const std::string h = hashPassword(req.password, options_.kdf);
         std::lock_guard<std::mutex> lock(mu_);
-        if (id) {
-          db_->prepare("UPDATE agents SET pwhash=?2, owner=?3 WHERE id=?1 AND pwhash IS NULL")
-              .args(*id, h, req.owner)
-              .run();
-        } else {
-          db_->prepare(
-                 "INSERT OR IGNORE INTO agents(name, config, owner, pwhash, created_at) "
-                 "VALUES(?1, ?2, ?3, ?4, ?5)")
-              .args(req.name, req.config, req.owner, h, nowEpoch())
-              .run();
-        }
+        if (id)
+          store_->setFirstPassword(*id, h, req.owner);
+        else
+          store_->insertAgentIfNew(req.name, req.config, req.owner, h);
         // Whoever won a race to set the password, this one must match it.
-        auto s = db_->prepare("SELECT id, pwhash FROM agents WHERE name=?1 AND config=?2");
-        s.args(req.name, req.config);
-        if (!s.step()) throw std::runtime_error("agent vanished");
-        id = s.integer(0);
-        if (s.text(1) != h) hash = s.text(1);
+        const auto login = store_->agentLogin(req.name, req.config);
+        if (!login) throw std::runtime_error("agent vanished");
+        id = login->id;
+        if (login->pwhash != h) hash = login->pwhash.value_or("");
       }
       if (hash && !verifyPassword(*hash, req.password)) {
         conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
@@ -714,10 +616,8 @@ void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
     if (it == games_.end()) {
       // A finished game of this agent's is terminal; anything else does not exist for it.
       try {
-        auto s = db_->prepare("SELECT player1, player2 FROM games WHERE id=?1");
-        s.args(req.game_id);
-        if (s.step()) {
-          if (s.integer(0) == agent || s.integer(1) == agent)
+        if (const auto players = store_->gamePlayers(req.game_id)) {
+          if (players->first == agent || players->second == agent)
             conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
           else
             conn->reject(req.id, ErrorCode::kNotYourGame,
@@ -795,7 +695,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
   LiveGame& g = *it->second;
   g.in_flight = false;
   try {
-    Db::Tx tx(*db_);
+    Db::Tx tx = store_->transaction();
     recordShot(g, agent_id, step.record);
     const auto match_id = g.match_id;
     std::int64_t announce_game = 0;  // the game whose new state is pending after the commit
@@ -825,24 +725,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
 }
 
 void Server::recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r) {
-  const rules::GameShot& shot = r.intended;
-  const auto executed = [&](double physics::ShotParams::*field) {
-    return r.executed ? std::optional<double>((*r.executed).*field) : std::nullopt;
-  };
-  db_->prepare(
-         "INSERT INTO shots(game_id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, "
-         "nphi, nv, cue_x, cue_y, ball, pocket, decision, time_spent_client, time_spent, result, "
-         "foul, summary, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
-         "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)")
-      .args(g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
-            shot.params.phi, shot.params.v, executed(&physics::ShotParams::a),
-            executed(&physics::ShotParams::b), executed(&physics::ShotParams::theta),
-            executed(&physics::ShotParams::phi), executed(&physics::ShotParams::v), shot.cue_x,
-            shot.cue_y, int(shot.ball), int(shot.pocket), int(shot.decision), r.time_spent_client,
-            r.time_spent, r.result, r.foul ? 1 : 0,
-            r.summary ? std::optional<std::string>(summaryJson(*r.summary).dump()) : std::nullopt,
-            nowEpoch())
-      .run();
+  store_->insertShot(g, agent_id, r);
   spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, r.result,
                r.foul ? ", foul" : "", r.time_spent);
 }
@@ -858,7 +741,7 @@ void Server::announceNextGame(std::int64_t match_id) {
 
 protocol::Result<json> Server::admin(const std::string& command, const json& args) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (!db_) return Error{ErrorCode::kShuttingDown, "server not running"};
+  if (!store_) return Error{ErrorCode::kShuttingDown, "server not running"};
   try {
     return adminLocked(command, args);
   } catch (const AdminError& e) {
@@ -877,7 +760,7 @@ json Server::adminLocked(const std::string& command, const json& args) {
     return args.at(k).get<std::int64_t>();
   };
   if (command == "create_match") {
-    const auto id = createMatch(*db_, matchSpecFromJson(args));
+    const auto id = createMatch(store_->db(), matchSpecFromJson(args));
     startMatch(id);
     return {{"match_id", id}};
   }
@@ -898,54 +781,26 @@ json Server::adminLocked(const std::string& command, const json& args) {
     }
     rest.erase("agents");
     rest["agents"] = json::array({"_a", "_b"});
-    const auto id = createTournament(*db_, name, agents, matchSpecFromJson(rest));
+    const auto id = createTournament(store_->db(), name, agents, matchSpecFromJson(rest));
     pickUpScheduled();
     return {{"tournament_id", id}};
   }
-  if (command == "results") return results(*db_, optId("match_id"), optId("tournament_id"));
+  if (command == "results") return results(store_->db(), optId("match_id"), optId("tournament_id"));
   if (command == "export_game") {
     const auto id = optId("game_id");
     if (!id) throw std::invalid_argument("game_id is required");
-    auto g = exportGame(*db_, *id);
+    auto g = exportGame(store_->db(), *id);
     if (!g) adminFail(ErrorCode::kNotFound, "no game " + std::to_string(*id));
     return *g;
   }
   if (command == "match_status") {
     const auto id = optId("match_id");
     if (!id) throw std::invalid_argument("match_id is required");
-    auto s = db_->prepare("SELECT status, games FROM matches WHERE id=?1");
-    s.args(*id);
-    if (!s.step()) adminFail(ErrorCode::kNotFound, "no match " + std::to_string(*id));
-    json out{{"match_id", *id}, {"status", s.text(0)}, {"games", s.integer(1)}};
-    s.run();
-    json games = json::array();
-    auto g = db_->prepare(
-        "SELECT id, game_no, status, winner, end_reason FROM games WHERE match_id=?1 ORDER BY "
-        "game_no");
-    g.args(*id);
-    int done = 0;
-    while (g.step()) {
-      done += g.text(2) == "finished" ? 1 : 0;
-      games.push_back({{"game_id", g.integer(0)},
-                       {"game_no", g.integer(1)},
-                       {"status", g.text(2)},
-                       {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
-                       {"end_reason", g.isNull(4) ? json(nullptr) : json(g.integer(4))}});
-    }
-    out["games_done"] = done;
-    out["game_list"] = games;
-    return out;
+    auto status = store_->matchStatus(*id);
+    if (!status) adminFail(ErrorCode::kNotFound, "no match " + std::to_string(*id));
+    return *status;
   }
-  if (command == "list_agents") {
-    json out = json::array();
-    auto s = db_->prepare("SELECT id, name, config, owner FROM agents ORDER BY id");
-    while (s.step())
-      out.push_back({{"agent_id", s.integer(0)},
-                     {"name", s.text(1)},
-                     {"config", s.text(2)},
-                     {"owner", s.text(3)}});
-    return out;
-  }
+  if (command == "list_agents") return store_->listAgents();
   adminFail(ErrorCode::kUnknownCommand, "no admin command '" + command + "'");
 }
 

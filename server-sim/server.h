@@ -39,6 +39,7 @@
 #include "rules/game_state.h"
 #include "rules/names.h"
 #include "server-sim/db.h"
+#include "server-sim/game_store.h"
 #include "server-sim/match_engine.h"
 #include "server-sim/password.h"
 #include "server-sim/records.h"
@@ -170,7 +171,7 @@ class Server {
 
   std::mutex mu_;
   std::vector<EndedNotice> ended_unsent_;  // games ended in the open transaction
-  std::unique_ptr<Db> db_;
+  std::unique_ptr<GameStore> store_;
   std::map<std::int64_t, AgentLinks> agents_;
   std::map<std::int64_t, LiveMatch> matches_;
   std::map<std::int64_t, std::unique_ptr<LiveGame>> games_;  // games being played
