@@ -17,7 +17,8 @@ target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
   ghostball_protocol_wire PRIVATE ghostball_warnings)
 
-add_library(ghostball_server db.cpp game_store.cpp records.cpp password.cpp server.cpp bot.cpp)
+add_library(ghostball_server db.cpp game_store.cpp records.cpp password.cpp server.cpp
+  server_requests.cpp server_admin.cpp bot.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)

@@ -150,6 +150,13 @@ class Server {
   void recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r);  // within a tx
   void dropConn(ConnHandler* conn, std::int64_t agent_id);
   nlohmann::json adminLocked(const std::string& command, const nlohmann::json& args);
+  // The admin commands, one each (server_admin.cpp's table names them).
+  nlohmann::json adminCreateMatch(const nlohmann::json& args);
+  nlohmann::json adminCreateTournament(const nlohmann::json& args);
+  nlohmann::json adminResults(const nlohmann::json& args);
+  nlohmann::json adminExportGame(const nlohmann::json& args);
+  nlohmann::json adminMatchStatus(const nlohmann::json& args);
+  nlohmann::json adminListAgents(const nlohmann::json& args);
 
   // Request handling (called from a connection's strand).
   void handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req);

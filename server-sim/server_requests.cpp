@@ -1,0 +1,234 @@
+// The server's request handling: register_agent (password checks on the worker pool), get_shot
+// with its long polls, and submit_shot (checks, then the match engine's step on the pool).
+#include "server-sim/server.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "physics/simulator.h"
+#include "server-sim/password.h"
+#include "server-sim/server_internal.h"
+
+namespace ghostball::server {
+
+// ---------------------------------------------------------------------------------------------
+// Requests
+
+void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
+  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req)] {
+    try {
+      std::optional<std::int64_t> id;
+      std::optional<std::string> hash;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (auto login = store_->agentLogin(req.name, req.config)) {
+          id = login->id;
+          hash = login->pwhash;
+        }
+      }
+      if (hash) {
+        if (!verifyPassword(*hash, req.password)) {
+          conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
+          return;
+        }
+      } else {
+        const std::string h = hashPassword(req.password, options_.kdf);
+        std::lock_guard<std::mutex> lock(mu_);
+        if (id)
+          store_->setFirstPassword(*id, h, req.owner);
+        else
+          store_->insertAgentIfNew(req.name, req.config, req.owner, h);
+        // Whoever won a race to set the password, this one must match it.
+        const auto login = store_->agentLogin(req.name, req.config);
+        if (!login) throw std::runtime_error("agent vanished");
+        id = login->id;
+        if (login->pwhash != h) hash = login->pwhash.value_or("");
+      }
+      if (hash && !verifyPassword(*hash, req.password)) {
+        conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
+        return;
+      }
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        const auto old = conn->agent_id_.load();
+        if (old != 0 && old != *id) agents_[old].conns.erase(conn.get());
+        conn->agent_id_ = *id;
+        if (conn->session()) agents_[*id].conns.insert(conn.get());
+      }
+      spdlog::info("agent {} '{}' registered from {}", *id, req.name, conn->remote_);
+      conn->send(protocol::RegisterAgentResult{req.id, *id});
+    } catch (const std::exception& e) {
+      spdlog::error("register_agent: {}", e.what());
+      conn->reject(req.id, ErrorCode::kInternalError, e.what());
+    }
+  });
+}
+
+void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (conn->long_poll_) {
+    conn->reject(req.id, ErrorCode::kBusy, "a get_shot is already waiting on this connection");
+    return;
+  }
+  const auto agent = conn->agent_id_.load();
+  if (LiveGame* g = pendingFor(agent)) {
+    conn->send(protocol::GetShotResult{req.id, handOut(*g)});
+    return;
+  }
+  if (req.wait_ms <= 0 || stopping_.load()) {
+    conn->send(protocol::GetShotResult{req.id, std::nullopt});
+    return;
+  }
+  const auto wait = std::min(std::chrono::milliseconds(req.wait_ms), options_.max_long_poll);
+  auto timer = std::make_shared<asio::steady_timer>(io_, wait);
+  conn->long_poll_ = true;
+  agents_[agent].waiters.push_back(Waiter{conn, req.id, timer});
+  timer->async_wait([this, weak = std::weak_ptr<ConnHandler>(conn), agent,
+                     rid = req.id](const boost::system::error_code& e) {
+    if (e) return;
+    std::lock_guard<std::mutex> lock2(mu_);
+    auto c = weak.lock();
+    auto a = agents_.find(agent);
+    if (!c || a == agents_.end()) return;
+    auto& w = a->second.waiters;
+    auto it = std::find_if(w.begin(), w.end(), [&](const Waiter& x) {
+      return x.request_id == rid && x.conn.lock() == c;
+    });
+    if (it == w.end()) return;
+    w.erase(it);
+    c->long_poll_ = false;
+    c->send(protocol::GetShotResult{rid, std::nullopt});
+  });
+}
+
+void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req) {
+  const auto agent = conn->agent_id_.load();
+  double time_spent = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = games_.find(req.game_id);
+    if (it == games_.end()) {
+      // A finished game of this agent's is terminal; anything else does not exist for it.
+      try {
+        if (const auto players = store_->gamePlayers(req.game_id)) {
+          if (players->first == agent || players->second == agent)
+            conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+          else
+            conn->reject(req.id, ErrorCode::kNotYourGame,
+                         "game " + std::to_string(req.game_id) + " is not agent " +
+                             std::to_string(agent) + "'s");
+          return;
+        }
+      } catch (const std::exception& e) {
+        conn->reject(req.id, ErrorCode::kInternalError, e.what());
+        return;
+      }
+      conn->reject(req.id, ErrorCode::kNoSuchShot, "No such shot!");
+      return;
+    }
+    LiveGame& g = *it->second;
+    if (g.player[0] != agent && g.player[1] != agent) {
+      conn->reject(
+          req.id, ErrorCode::kNotYourGame,
+          "game " + std::to_string(g.id) + " is not agent " + std::to_string(agent) + "'s");
+      return;
+    }
+    if (req.state_id != g.state_id) {
+      conn->reject(req.id, ErrorCode::kStaleState,
+                   "state " + std::to_string(req.state_id) + " is not the pending state of game " +
+                       std::to_string(g.id));
+      return;
+    }
+    if (g.toMove() != agent) {
+      conn->reject(
+          req.id, ErrorCode::kNotYourGame,
+          "game " + std::to_string(g.id) + " is not waiting for agent " + std::to_string(agent));
+      return;
+    }
+    if (rules::isTerminal(g.state)) {
+      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+      return;
+    }
+    if (g.in_flight) {
+      conn->reject(req.id, ErrorCode::kBusy, "a submission for this state is being played");
+      return;
+    }
+    if (!g.handed_out) handOut(g);  // submitted without asking: the clock starts now
+    time_spent = secondsSince(g.handed_at);
+    g.in_flight = true;
+  }
+  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req), agent, time_spent] {
+    finishSubmit(conn, req, agent, time_spent);
+  });
+}
+
+void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
+                          std::int64_t agent_id, double time_spent) {
+  thread_local physics::Simulator sim;
+  MatchSetup match;
+  GameInPlay game;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = games_.find(req.game_id);
+    if (it == games_.end()) {  // cannot happen while in_flight; be safe
+      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+      return;
+    }
+    match = matches_.at(it->second->match_id);
+    game = *it->second;
+    ++it->second->attempts;
+  }
+  const SubmitStep step = submit(match, game, req.shot, time_spent, sim);
+
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = games_.find(req.game_id);
+  if (it == games_.end()) {
+    conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
+    return;
+  }
+  LiveGame& g = *it->second;
+  g.in_flight = false;
+  try {
+    Db::Tx tx = store_->transaction();
+    recordShot(g, agent_id, step.record);
+    const auto match_id = g.match_id;
+    std::int64_t announce_game = 0;  // the game whose new state is pending after the commit
+    if (step.next_state) {
+      g.state = *step.next_state;
+      ++g.seq;
+      recordState(g);
+      if (!step.over) announce_game = g.id;
+    }
+    if (step.over) endGame(g, *step.over);  // g is gone
+    tx.commit();
+    sendEndedNotices();
+    if (announce_game != 0) {
+      announce(*games_.at(announce_game));
+    } else if (step.over) {
+      announceNextGame(match_id);
+    }
+    if (step.error)
+      conn->reject(protocol::ErrorResponse{req.id, *step.error});
+    else
+      conn->send(protocol::SubmitShotResult{req.id, step.status});
+  } catch (const std::exception& e) {
+    ended_unsent_.clear();
+    spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
+    conn->reject(req.id, ErrorCode::kInternalError, "database failure");
+  }
+}
+
+void Server::recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r) {
+  store_->insertShot(g, agent_id, r);
+  spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, r.result,
+               r.foul ? ", foul" : "", r.time_spent);
+}
+
+// A game just ended: the match's next game (if any) is pending now.
+void Server::announceNextGame(std::int64_t match_id) {
+  for (auto& [id, game] : games_)
+    if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
+}
+
+}  // namespace ghostball::server
