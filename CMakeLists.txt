@@ -50,3 +50,10 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# The include graph (cmake/include_graph.cmake), checked by the ctest build_includes_follow_links.
+include(cmake/include_graph.cmake)
+ghostball_write_include_graph(${CMAKE_BINARY_DIR}/include_graph.txt)
+add_test(NAME build_includes_follow_links COMMAND ${CMAKE_COMMAND}
+  -DGRAPH=${CMAKE_BINARY_DIR}/include_graph.txt -DROOT=${GHOSTBALL_ROOT}
+  -P ${GHOSTBALL_ROOT}/cmake/check_includes.cmake)
