@@ -50,6 +50,7 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(bench)
 
 # The include graph (cmake/include_graph.cmake), checked by the ctest build_includes_follow_links.
 include(cmake/include_graph.cmake)

@@ -23,7 +23,6 @@ add_library(ghostball_agent
   inverse/shot_inverse.cpp
   inverse/collision_inverse.cpp
   inverse/rail_inverse.cpp
-  inverse/round_trip.cpp
   planner/params.cpp
   planner/worker_pool.cpp
   planner/rating.cpp
@@ -41,26 +40,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
   nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE ghostball_warnings)
-
-# Candidate-generation benchmark (issue 5): median time per seeded random position.
-add_executable(shots_bench shots/shots_bench.cpp)
-target_link_libraries(shots_bench PRIVATE ghostball_agent ghostball_warnings)
-
-# Position benchmark (issue 5): the pixelwise rating of a 1 cm grid and the shape zones.
-add_executable(position_bench position/position_bench.cpp)
-target_link_libraries(position_bench PRIVATE ghostball_agent ghostball_warnings)
-
-# Inverse-physics round trips (issue 8 item 1): per inverse, the fraction re-simulating to within
-# 1 mm of the target and the median time per call.
-add_executable(inverse_bench inverse/inverse_bench.cpp)
-target_link_libraries(inverse_bench PRIVATE ghostball_agent ghostball_warnings)
-
-# Fits the shape zones' rating scale (aim_sigma_deg) to simulated direct shots under noise.
-add_executable(rating_calibration position/rating_calibration.cpp)
-target_link_libraries(rating_calibration PRIVATE ghostball_agent ghostball_warnings)
-
-# Measures the noisy halting points' sideways spread along the cue path (crossing rhombi).
-add_executable(crossing_calibration position/crossing_calibration.cpp)
-target_link_libraries(crossing_calibration PRIVATE ghostball_agent ghostball_warnings)
 
 add_subdirectory(client)

@@ -28,6 +28,3 @@ add_library(ghostball_protocol
 target_link_libraries(ghostball_protocol PUBLIC ghostball_protocol_wire Boost::headers
   Threads::Threads PRIVATE ghostball_warnings)
 
-add_executable(protocol_bench protocol_bench.cpp)
-# The bench's payload is a real racked state, formatted by the rules' codec.
-target_link_libraries(protocol_bench PRIVATE ghostball_protocol ghostball_rules ghostball_warnings)

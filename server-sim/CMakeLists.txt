@@ -18,7 +18,7 @@ target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_
   ghostball_protocol_wire PRIVATE ghostball_warnings)
 
 add_library(ghostball_server db.cpp game_store.cpp records.cpp password.cpp server.cpp
-  server_requests.cpp server_admin.cpp bot.cpp)
+  server_requests.cpp server_admin.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
@@ -44,8 +44,5 @@ add_executable(ghostball-server main.cpp)
 target_link_libraries(ghostball-server PRIVATE ghostball_server ghostball_http ghostball_viewer
   ghostball_xmlrpc_server CLI11::CLI11 ghostball_warnings)
 
-# A benchmark, not a test: 64 concurrent random-vs-random games, and the loopback round trip.
-add_executable(server_bench server_bench.cpp)
-target_link_libraries(server_bench PRIVATE ghostball_server ghostball_warnings)
 
 add_subdirectory(xmlrpc)

@@ -1,4 +1,5 @@
 include(Catch)
+add_subdirectory(support)
 add_executable(ghostball_tests
   main.cpp
   conformance_test.cpp
@@ -39,7 +40,8 @@ target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2
   ghostball_warnings)
 target_link_libraries(ghostball_tests PRIVATE ghostball_protocol)
-target_link_libraries(ghostball_tests PRIVATE ghostball_agent ghostball_match_engine)
+target_link_libraries(ghostball_tests PRIVATE ghostball_agent ghostball_match_engine
+  ghostball_round_trip)
 # The end-to-end agent test runs `ghostball match` (a server and two agent processes).
 target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_CLI_BIN="$<TARGET_FILE:ghostball>")
 # The reconnect test runs ghostball-server and two ghostball-agent processes itself.
@@ -61,7 +63,8 @@ set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-unin
 add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp
   http_server_test.cpp render_test.cpp viewer_replay_test.cpp game_store_test.cpp engine_identity_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_agent_client
+target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_bot
+  ghostball_agent_client
   ghostball_http
   ghostball_viewer Catch2::Catch2 ghostball_warnings)
 target_compile_definitions(ghostball_server_tests PRIVATE GHOSTBALL_CLI_EXE="$<TARGET_FILE:ghostball>")

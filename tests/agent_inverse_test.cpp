@@ -9,7 +9,7 @@
 #include "agent/inverse/collision_inverse.h"
 #include "agent/inverse/motion_inverse.h"
 #include "agent/inverse/rail_inverse.h"
-#include "agent/inverse/round_trip.h"
+#include "tests/support/round_trip.h"
 #include "agent/inverse/shot_inverse.h"
 #include "physics/collisions.h"
 #include "physics/constants.h"

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "process_support.h"
-#include "server-sim/bot.h"
+#include "tests/support/bot.h"
 #include "server-sim/db.h"
 #include "server_test_support.h"
 

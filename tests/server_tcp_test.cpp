@@ -8,7 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server-sim/bot.h"
+#include "tests/support/bot.h"
 #include "server-sim/server.h"
 #include "server_test_support.h"
 

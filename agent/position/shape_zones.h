@@ -8,7 +8,7 @@
 // Rating: a point's rating for a zone is the probability that a Gaussian aim error of
 // `aim_sigma_deg` stays inside the cue ball's margin of error for that zone's own shot, aimed at
 // the window's middle: erf((margin / 2) / (σ·√2)) in [0, 1]. The thesis leaves its [0, 1] scale
-// unstated; this one is calibrated (rating_calibration, agent/position/rating_calibration.cpp):
+// unstated; this one is calibrated (rating_calibration, bench/rating_calibration.cpp):
 // direct candidates played with thesis eq. 3.61's naive shot under FastFiz's noise drop as
 // often as this predicts with σ = 0.14° at 2.5 m/s (0.10° at 4.5 m/s), so the rating is the
 // chance of pocketing the next ball and the thesis's 0.4 threshold (§2.3.3) means 40 %. A zone

@@ -1,4 +1,4 @@
-#include "server-sim/bot.h"
+#include "tests/support/bot.h"
 
 #include <boost/asio/post.hpp>
 

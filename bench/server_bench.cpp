@@ -1,6 +1,6 @@
 // server_bench: the reference server under load, over real loopback TCP. A benchmark, not a test.
 //
-//   build/release/server-sim/server_bench [games=64] [rtt_games=2]
+//   build/release/bench/server_bench [games=64] [rtt_games=2]
 //
 // Phase 1: `games` matches of one game each run at once, random vs random (two Bot connections
 // per game), on one in-process Server with a temporary database; prints games/s and checks that
@@ -21,7 +21,7 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
-#include "server-sim/bot.h"
+#include "tests/support/bot.h"
 #include "server-sim/server.h"
 
 using namespace ghostball;

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "agent/inverse/round_trip.h"
+#include "tests/support/round_trip.h"
 
 int main(int argc, char** argv) {
   using namespace ghostball::agent::inverse;

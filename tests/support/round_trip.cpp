@@ -1,4 +1,4 @@
-#include "agent/inverse/round_trip.h"
+#include "tests/support/round_trip.h"
 
 #include <algorithm>
 #include <chrono>

@@ -4,7 +4,7 @@
 // No game logic: the server answers at once, so this measures framing, JSON, validation,
 // Asio and the loopback stack. A benchmark, not a test.
 //
-//   build/release/protocol/protocol_bench [turns=20000]
+//   build/release/bench/protocol_bench [turns=20000]
 //
 // Prints median / p90 / p99 in microseconds for ping, get_shot, submit_shot and the full turn
 // (get_shot → submit_shot → the next get_shot issued), thinking excluded.
