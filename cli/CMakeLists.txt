@@ -8,11 +8,11 @@ target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules g
   PRIVATE ZLIB::ZLIB ghostball_warnings)
 
 # `ghostball render` (issue 6): SVG pictures of positions and recorded shots; it re-simulates
-# shots with the viewer's replay code and reads the server's records. Its SVG writer
+# shots with rules::replayShot and reads the records file (ghostball_records, no server). Its SVG writer
 # (table_svg.cpp) is in ghostball_tools, where `ghostball analyze` draws with it too.
 add_library(ghostball_render render.cpp)
 target_include_directories(ghostball_render PUBLIC ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_viewer CLI11::CLI11
+target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_records CLI11::CLI11
   PRIVATE ghostball_warnings)
 
 add_executable(ghostball main.cpp match.cpp selfplay.cpp eval_cli.cpp)

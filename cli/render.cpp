@@ -16,7 +16,7 @@ namespace ghostball::cli {
 
 namespace {
 
-using server::viewer::ShotReplay;
+using rules::ShotReplay;
 
 physics::ShotParams parseParams(const std::string& text) {
   std::istringstream in(text);
@@ -67,7 +67,7 @@ void drawTrajectories(TableSvg& svg, const ShotReplay& replay, double step_s) {
   std::sort(times.begin(), times.end());
   std::vector<std::vector<physics::Vec2>> paths(static_cast<std::size_t>(replay.start.count));
   for (const auto& [t, event] : times) {
-    const physics::TableState at = server::viewer::positionsAt(replay, t);
+    const physics::TableState at = rules::positionsAt(replay, t);
     for (int i = 0; i < at.count; ++i) {
       const physics::Ball& b = at.balls[i];
       if (!physics::isInPlay(b.state) && !physics::isPocketed(b.state)) continue;
@@ -132,8 +132,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       svg.caption("game " + std::to_string(o.game) + ", shot " + std::to_string(o.shot) +
                   (has ? " by " + result.text(1) + ": " + result.text(0) : std::string()));
       if (shot.ran) {
-        const ShotReplay replay =
-            server::viewer::replayShot(shot.before, shot.executed, shot.ruleset);
+        const ShotReplay replay = rules::replayShot(shot.before, shot.executed, shot.ruleset);
         drawTrajectories(svg, replay);
         svg.balls(replay.start, shot.executed.ball, shot.executed.pocket);
         svg.caption("called " + (shot.executed.ball == physics::kUnknownBall
@@ -162,7 +161,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
           shot.cue_x = cue->pos.x;
           shot.cue_y = cue->pos.y;
         }
-        const ShotReplay replay = server::viewer::replayShot(state, shot, rules::Ruleset::kFastFiz);
+        const ShotReplay replay = rules::replayShot(state, shot, rules::Ruleset::kFastFiz);
         if (!replay.simulated)
           throw std::runtime_error("the shot cannot be played: " + replay.error);
         drawTrajectories(svg, replay);

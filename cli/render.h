@@ -19,7 +19,7 @@
 
 #include "cli/table_svg.h"
 #include "rules/game_state.h"
-#include "server-sim/viewer/shot_replay.h"
+#include "rules/shot_replay.h"
 
 namespace ghostball::cli {
 
@@ -40,8 +40,7 @@ struct RenderOptions {
 
 // Samples of every ball's path during `replay` (s between samples, plus every event time):
 // one polyline per ball that moved, then its resting place, drawn on `svg`.
-void drawTrajectories(TableSvg& svg, const server::viewer::ShotReplay& replay,
-                      double step_s = 1.0 / 200.0);
+void drawTrajectories(TableSvg& svg, const rules::ShotReplay& replay, double step_s = 1.0 / 200.0);
 
 // Registers the `render` subcommand on `app`, filling `options` (main.cpp dispatches on it).
 CLI::App* addRenderCommand(CLI::App& app, RenderOptions& options);

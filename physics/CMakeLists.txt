@@ -9,6 +9,7 @@ add_library(ghostball_physics
   preconditions.cpp
   quartic.cpp
   rack.cpp
+  replay.cpp
   rng.cpp
   simulator.cpp
   table.cpp

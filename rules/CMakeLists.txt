@@ -5,6 +5,7 @@ add_library(ghostball_rules
   nine_ball.cpp
   bca.cpp
   names.cpp
+  shot_replay.cpp
 )
 target_include_directories(ghostball_rules PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_rules PUBLIC ghostball_physics PRIVATE ghostball_warnings)

@@ -17,10 +17,17 @@ target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
   ghostball_protocol_wire PRIVATE ghostball_warnings)
 
-add_library(ghostball_server db.cpp game_store.cpp records.cpp password.cpp server.cpp
+# Reading and writing the records file: the SQLite layer and a recorded shot as the viewer and
+# `ghostball render --db` replay it. No server in it.
+add_library(ghostball_records db.cpp viewer/recorded_shot.cpp)
+target_include_directories(ghostball_records PUBLIC ${GHOSTBALL_ROOT})
+target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE3
+  PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
+
+add_library(ghostball_server game_store.cpp records.cpp password.cpp server.cpp
   server_requests.cpp server_admin.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
-target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_protocol
+target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
 # The replay viewer (issue 6): its page and scripts are embedded into the binary at build time.
@@ -34,7 +41,7 @@ add_custom_command(OUTPUT ${VIEWER_ASSETS_CPP}
     -DFILES=${VIEWER_ASSET_LIST} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
   DEPENDS ${VIEWER_ASSET_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_assets.cmake
   COMMENT "Embedding the viewer's assets" VERBATIM)
-add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp viewer/recorded_shot.cpp
+add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp
   ${VIEWER_ASSETS_CPP})
 target_include_directories(ghostball_viewer PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_viewer PUBLIC ghostball_server ghostball_http

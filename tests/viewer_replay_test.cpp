@@ -1,4 +1,4 @@
-// The viewer's shot replay (server-sim/viewer/shot_replay.h) against the simulator itself: the
+// The shot replay (rules/shot_replay.h, physics/replay.h) against the simulator itself: the
 // positions it serves between events must be where the physics puts the balls.
 #include <cmath>
 
@@ -7,6 +7,7 @@
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
+#include "rules/shot_replay.h"
 #include "server-sim/viewer/shot_replay.h"
 
 using namespace ghostball;
@@ -36,8 +37,7 @@ TEST_CASE(
   shot.params = {0.0, 0.0, 5.0, 270.0, 6.0};
   shot.cue_x = 0.558;
   shot.cue_y = 1.9;
-  const server::viewer::ShotReplay r =
-      server::viewer::replayShot(state, shot, rules::Ruleset::kFastFiz);
+  const rules::ShotReplay r = rules::replayShot(state, shot, rules::Ruleset::kFastFiz);
   REQUIRE(r.simulated);
   REQUIRE(r.events.size() > 20);
 
@@ -51,13 +51,13 @@ TEST_CASE(
   CHECK(log.size() == r.events.size());
 
   // At the end every ball is at rest where the simulator left it.
-  const physics::TableState at_end = server::viewer::positionsAt(r, out.summary.duration + 1.0);
+  const physics::TableState at_end = rules::positionsAt(r, out.summary.duration + 1.0);
   CHECK(maxDistance(at_end, direct) < 1e-12);
   // At each event, the balls involved are in the state the event log gives them (advanced from
   // their own previous event, so this checks the analytic motion between events).
   double worst = 0.0;
   for (const physics::Event& e : log) {
-    const physics::TableState at = server::viewer::positionsAt(r, e.time);
+    const physics::TableState at = rules::positionsAt(r, e.time);
     const physics::Ball* b1 = at.find(e.ball1);
     REQUIRE(b1 != nullptr);
     CHECK(b1->state == e.ball1_after.state);
@@ -70,8 +70,7 @@ TEST_CASE(
   const double top_speed = std::hypot(log[0].ball1_after.vel.x, log[0].ball1_after.vel.y);  // m/s
   REQUIRE(top_speed > 6.0);
   for (double t = 0.0; t < out.summary.duration; t += 0.001) {
-    const double step =
-        maxDistance(server::viewer::positionsAt(r, t), server::viewer::positionsAt(r, t + 0.001));
+    const double step = maxDistance(rules::positionsAt(r, t), rules::positionsAt(r, t + 0.001));
     REQUIRE(step <= top_speed * 0.001 * (1 + 1e-9));
   }
 
@@ -90,7 +89,7 @@ TEST_CASE("viewer replay: a shot the rules refuse is reported, not simulated", "
   shot.params = {0.0, 0.0, 5.0, 270.0, 6.0};
   shot.cue_x = 0.558;
   shot.cue_y = 0.3;  // in front of the head string: not allowed on the break
-  const auto r = server::viewer::replayShot(state, shot, rules::Ruleset::kFastFiz);
+  const auto r = rules::replayShot(state, shot, rules::Ruleset::kFastFiz);
   CHECK_FALSE(r.simulated);
   CHECK(r.error.find("bad_params") != std::string::npos);
   CHECK(r.events.empty());

@@ -4,7 +4,6 @@
 
 #include "protocol/state_json.h"
 #include "rules/names.h"
-#include "server-sim/records.h"
 
 namespace ghostball::server::viewer {
 

@@ -24,6 +24,9 @@ namespace ghostball::server::viewer {
 using http::Request;
 using http::Response;
 using nlohmann::json;
+using rules::positionsAt;
+using rules::replayShot;
+using rules::ShotReplay;
 
 namespace {
 
