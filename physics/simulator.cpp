@@ -3,6 +3,7 @@
 #include <gsl/gsl_poly.h>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -100,15 +101,27 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
+  // Two balls can overlap only while their boxes meet (near_). Before the strike (every ball
+  // "moved") near_ is not set up for resting pairs, so every pair is checked.
   bool any = exhaustive_;
-  for (int i = 0; i < state.count && !any; ++i) {
+  const std::uint32_t all = (1u << state.count) - 1u;
+  if ((moved & all) == all) {
+    for (int i = 0; i < state.count && !any; ++i) {
+      if (!isInPlay(state.balls[i].state)) continue;
+      for (int j = 0; j < i && !any; ++j) {
+        any = isInPlay(state.balls[j].state) &&
+              overlapsFastFiz(state.balls[i].pos, state.balls[j].pos);
+      }
+    }
+  }
+  for (std::uint32_t rest = moved & all; rest != 0 && !any && (moved & all) != all;
+       rest &= rest - 1) {
+    const int i = std::countr_zero(rest);
     const Ball& bi = state.balls[i];
     if (!isInPlay(bi.state)) continue;
-    for (int j = 0; j < i; ++j) {
-      if (((moved >> i) & 1u) == 0 && ((moved >> j) & 1u) == 0) continue;
-      const Ball& bj = state.balls[j];
-      if (!isInPlay(bj.state)) continue;
-      if (overlapsFastFiz(bi.pos, bj.pos)) {
+    for (std::uint32_t others = near_[i]; others != 0; others &= others - 1) {
+      const Ball& bj = state.balls[std::countr_zero(others)];
+      if (isInPlay(bj.state) && overlapsFastFiz(bi.pos, bj.pos)) {
         any = true;
         break;
       }
@@ -150,6 +163,15 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   return false;
 }
 
+const Simulator::Friction& Simulator::friction(const TableState& state, int b) {
+  Friction& f = friction_[b];
+  if (friction_stamp_[b] != stamp_) {
+    friction_stamp_[b] = stamp_;
+    f.defined = frictionDirection(state.balls[b], f.direction, f.mu);
+  }
+  return f;
+}
+
 void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b2) {
   const Ball& ball1 = state.balls[i];
   const Ball& ball2 = state.balls[j];
@@ -160,17 +182,17 @@ void Simulator::predictPair(const TableState& state, int i, int j, int b1, int b
                        box1.y_max < box2.y_min || box2.y_max < box1.y_min)) {
     return;  // the two paths never come within 2R (+1e-5 m) before either ball's horizon
   }
-  Vec2 h1;
-  double mu1 = 0.0;
-  if (!frictionDirection(ball1, h1, mu1)) return;
+  const Friction& f1 = friction(state, i);
+  if (!f1.defined) return;
+  const Vec2 h1 = f1.direction;
+  const double mu1 = f1.mu;
   // Bit-exact with FastFiz (checked against the fixture times): each ball's term of A is
   // (½ g μ)·ĥ, and the t² coefficient is summed per component, x first, left to right.
   Vec2 accel2;  // ½ g μ2·ĥ2
   if (isMoving(ball2.state)) {
-    Vec2 h2;
-    double mu2 = 0.0;
-    if (!frictionDirection(ball2, h2, mu2)) return;
-    accel2 = h2 * (0.5 * kGravity * mu2);
+    const Friction& f2 = friction(state, j);
+    if (!f2.defined) return;
+    accel2 = f2.direction * (0.5 * kGravity * f2.mu);
   }
   const Vec2 c = ball2.pos - ball1.pos;
   const Vec2 b = ball2.vel - ball1.vel;
@@ -236,7 +258,8 @@ void extendOverPath(double& lo, double& hi, double p, double v, double a, double
 
 }  // namespace
 
-void Simulator::updateBox(const Ball& ball, int b) {
+void Simulator::updateBox(const TableState& state, int b) {
+  const Ball& ball = state.balls[b];
   // Covers the ball's analytic path (the motion model the quartic uses) from now to its
   // horizon, grown by R plus a slack far above rounding and the 1e-11 m overlap nudges.
   constexpr double kInf = 1e300;
@@ -244,10 +267,11 @@ void Simulator::updateBox(const Ball& ball, int b) {
   Box& box = boxes_[b];
   box = {ball.pos.x, ball.pos.x, ball.pos.y, ball.pos.y};
   if (isMoving(ball.state)) {
-    Vec2 h;
-    double mu = 0.0;
+    const Friction& f = friction(state, b);
+    const Vec2 h = f.direction;
+    const double mu = f.mu;
     const double span = horizon_[b] - now_;
-    if (!frictionDirection(ball, h, mu) || !(span < 1e3)) {
+    if (!f.defined || !(span < 1e3)) {
       box = {-kInf, kInf, -kInf, kInf};
       return;
     }
@@ -262,11 +286,31 @@ void Simulator::updateBox(const Ball& ball, int b) {
   box.y_max += R + kSlack;
 }
 
-Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) const {
+void Simulator::updateNear(int count, int b) {
+  const Box& box = boxes_[b];
+  const std::uint32_t bit = 1u << b;
+  std::uint32_t row = 0;
+  for (int k = 0; k < count; ++k) {
+    const Box& other = boxes_[k];
+    const bool meet = k != b && !(box.x_max < other.x_min || other.x_max < box.x_min ||
+                                  box.y_max < other.y_min || other.y_max < box.y_min);
+    if (meet) {
+      row |= 1u << k;
+      near_[k] |= bit;
+    } else {
+      near_[k] &= ~bit;
+    }
+  }
+  near_[b] = row;
+}
+
+Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b, double tau) {
   const Ball& ball = state.balls[b];
-  Vec2 h;
-  double mu = 0.0;
-  if (!isMoving(ball.state) || !frictionDirection(ball, h, mu)) return {};
+  if (!isMoving(ball.state)) return {};
+  const Friction& f = friction(state, b);
+  if (!f.defined) return {};
+  const Vec2 h = f.direction;
+  const double mu = f.mu;
   const double k = 0.5 * mu * kGravity;
   const Vec2 p = ball.pos;
   const Vec2 v = ball.vel;
@@ -274,10 +318,34 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) c
   constexpr double L = kTableLength;
   constexpr double d = kCornerPocketInset;
 
+  // A boundary the ball cannot reach before its own state change (tau s from now) never fires:
+  // that transition is queued first and removes it, and the ball's horizon is the transition
+  // either way. Such lines are skipped by the extent of the path over [0, tau] (the same
+  // quadratic motion as the boundary equations), with a margin far above their rounding.
+  constexpr double kReachMargin = 1e-9;  // m
+  const double span = tau >= 0.0 ? tau * (1.0 + 1e-9) + 1e-12 : 1e300;
+  const bool bounded = span < 1e3;
+  double x_lo = p.x, x_hi = p.x, y_lo = p.y, y_hi = p.y;
+  double sum_lo = p.x + p.y, sum_hi = sum_lo, diff_lo = p.x - p.y, diff_hi = diff_lo;
+  if (bounded) {
+    extendOverPath(x_lo, x_hi, p.x, v.x, -k * h.x, span);
+    extendOverPath(y_lo, y_hi, p.y, v.y, -k * h.y, span);
+    extendOverPath(sum_lo, sum_hi, p.x + p.y, v.x + v.y, -k * (h.x + h.y), span);
+    extendOverPath(diff_lo, diff_hi, p.x - p.y, v.x - v.y, -k * (h.x - h.y), span);
+  }
+  auto reaches_below = [&](double lo, double line) {
+    return !bounded || lo <= line + kReachMargin;
+  };
+  auto reaches_above = [&](double hi, double line) {
+    return !bounded || hi >= line - kReachMargin;
+  };
+
   double best_time = 0.0;
   EventType best_type = EventType::kNoEvent;
   std::uint8_t best_where = 0;
-  auto consider = [&](double alpha, double beta, double gamma, bool is_rail, auto classify_hit) {
+  auto consider = [&](bool reachable, double alpha, double beta, double gamma, bool is_rail,
+                      auto classify_hit) {
+    if (!reachable) return;
     double r0 = 0.0;
     double r1 = 0.0;
     const int n = gsl_poly_solve_quadratic(alpha, beta, gamma, &r0, &r1);
@@ -309,8 +377,8 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) c
   };
   // A side line is a pocket inside the window at the moment of contact, else a rail (§1).
   auto side = [&](Rail below, Pocket middle, Rail above) {
-    return [=](double tau, EventType& type, std::uint8_t& where) {
-      const double y_hit = p.y + v.y * tau - k * h.y * tau * tau;
+    return [=](double root, EventType& type, std::uint8_t& where) {
+      const double y_hit = p.y + v.y * root - k * h.y * root * root;
       if (y_hit < kSidePocketLowY) {
         type = EventType::kRailCollision;
         where = static_cast<std::uint8_t>(below);
@@ -323,14 +391,20 @@ Simulator::BoundaryHit Simulator::nextBoundary(const TableState& state, int b) c
       }
     };
   };
-  consider(-k * h.y, v.y, p.y - R, true, rail(Rail::kS));
-  consider(-k * h.y, v.y, p.y - L + R, true, rail(Rail::kN));
-  consider(-k * h.x, v.x, p.x - R, true, side(Rail::kSW, Pocket::kW, Rail::kNW));
-  consider(-k * h.x, v.x, p.x - W + R, true, side(Rail::kSE, Pocket::kE, Rail::kNE));
-  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y - d - R, false, pocket(Pocket::kSW));
-  consider(k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W, false, pocket(Pocket::kSE));
-  consider(k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L, false, pocket(Pocket::kNW));
-  consider(-k * (h.x + h.y), v.x + v.y, p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
+  consider(reaches_below(y_lo, R), -k * h.y, v.y, p.y - R, true, rail(Rail::kS));
+  consider(reaches_above(y_hi, L - R), -k * h.y, v.y, p.y - L + R, true, rail(Rail::kN));
+  consider(reaches_below(x_lo, R), -k * h.x, v.x, p.x - R, true,
+           side(Rail::kSW, Pocket::kW, Rail::kNW));
+  consider(reaches_above(x_hi, W - R), -k * h.x, v.x, p.x - W + R, true,
+           side(Rail::kSE, Pocket::kE, Rail::kNE));
+  consider(reaches_below(sum_lo, d + R), -k * (h.x + h.y), v.x + v.y, p.x + p.y - d - R, false,
+           pocket(Pocket::kSW));
+  consider(reaches_above(diff_hi, W - d - R), k * (h.y - h.x), v.x - v.y, p.x - p.y + d + R - W,
+           false, pocket(Pocket::kSE));
+  consider(reaches_below(diff_lo, d + R - L), k * (h.x - h.y), v.y - v.x, p.y - p.x + d + R - L,
+           false, pocket(Pocket::kNW));
+  consider(reaches_above(sum_hi, W + L - d - R), -k * (h.x + h.y), v.x + v.y,
+           p.x + p.y + d + R - W - L, false, pocket(Pocket::kNE));
   return {best_time, best_type, best_where};
 }
 
@@ -349,12 +423,17 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
       push(now_ + tau, EventType::kStateChange, b, -1, 0);
       horizon_[b] = now_ + tau;
     }
-    hits[k] = nextBoundary(state, b);
+    hits[k] = nextBoundary(state, b, tau);
     if (hits[k].type != EventType::kNoEvent) horizon_[b] = std::min(horizon_[b], hits[k].time);
-    updateBox(state.balls[b], b);
+    updateBox(state, b);
+  }
+  for (int b : involved) {
+    if (b >= 0) updateNear(state.count, b);
   }
   // FastFiz's order: every moving i in vector order, then every j in vector order, where i
   // or j is involved. For an uninvolved i only j = b1, b2 qualify, taken in vector order.
+  // Pairs whose boxes do not meet predict nothing, so only near pairs are visited (in the same
+  // order), unless the simulator is exhaustive.
   const int low = b2 < 0 ? b1 : std::min(b1, b2);
   const int high = b2 < 0 ? -1 : std::max(b1, b2);
   auto pair = [&](int i, int j) {
@@ -363,15 +442,17 @@ void Simulator::predictAfter(const TableState& state, int b1, int b2) {
     if (isMoving(bj.state) && bj.id < bi.id) return;  // each moving pair once, lower id first
     predictPair(state, i, j, b1, b2);
   };
+  const std::uint32_t all = (1u << state.count) - 1u;
   for (int i = 0; i < state.count; ++i) {
     if (!isMoving(state.balls[i].state)) continue;
+    const std::uint32_t candidates = exhaustive_ ? all & ~(1u << i) : near_[i];
     if (i == b1 || i == b2) {
-      for (int j = 0; j < state.count; ++j) {
-        if (j != i) pair(i, j);
+      for (std::uint32_t rest = candidates; rest != 0; rest &= rest - 1) {
+        pair(i, std::countr_zero(rest));
       }
     } else {
-      pair(i, low);
-      if (high >= 0) pair(i, high);
+      if ((candidates >> low) & 1u) pair(i, low);
+      if (high >= 0 && ((candidates >> high) & 1u)) pair(i, high);
     }
   }
   for (int k = 0; k < 2; ++k) {
@@ -403,7 +484,15 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
   next_seq_ = 0;
   now_ = 0.0;
   horizon_.fill(kNoHorizon);
-  for (int k = 0; k < state.count; ++k) updateBox(state.balls[k], k);
+  ++stamp_;
+  for (int k = 0; k < state.count; ++k) updateBox(state, k);
+  // near_ rows are needed only for moving balls, and for resting ones once they are involved in
+  // an event (predictAfter refreshes them): two balls that have rested since the start are
+  // never looked up as a pair.
+  near_.fill(0);
+  for (int k = 0; k < state.count; ++k) {
+    if (isMoving(state.balls[k].state)) updateNear(state.count, k);
+  }
   push(0.0, EventType::kCueStrike, cue, -1, 0);
   for (int iteration = 0; queue_size_ > 0; ++iteration) {
     if (iteration >= kMaxLoopIterations - 1) {
@@ -465,6 +554,7 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
     }
     removeInvolving(e.i);
     if (e.j >= 0) removeInvolving(e.j);
+    ++stamp_;
     predictAfter(state, e.i, e.j);
 
     ev.ball1_after = ball1;
