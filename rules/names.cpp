@@ -41,24 +41,30 @@ constexpr std::array<RulesetNames, 2> kRulesets{{
     {Ruleset::kBca, "bca"},
 }};
 
+// The field of the row whose key field equals `key`, or `fallback`.
+template <class Row, std::size_t N, class Key, class Field, class Result>
+Result lookup(const std::array<Row, N>& table, Key Row::*key_field, const Key& key,
+              Field Row::*field, Result fallback) {
+  for (const Row& row : table)
+    if (row.*key_field == key) return Result(row.*field);
+  return fallback;
+}
+
 }  // namespace
 
 std::string_view shotResultName(ShotResult r) {
-  for (const auto& n : kShotResults)
-    if (n.value == r) return n.key;
-  return "?";
+  return lookup(kShotResults, &ShotResultNames::value, r, &ShotResultNames::key,
+                std::string_view("?"));
 }
 
 std::string_view shotResultFastFizName(ShotResult r) {
-  for (const auto& n : kShotResults)
-    if (n.value == r) return n.fastfiz;
-  return "?";
+  return lookup(kShotResults, &ShotResultNames::value, r, &ShotResultNames::fastfiz,
+                std::string_view("?"));
 }
 
 std::string_view endReasonName(EndReason r) {
-  for (const auto& n : kEndReasons)
-    if (n.value == r) return n.name;
-  return "ended";
+  return lookup(kEndReasons, &EndReasonNames::value, r, &EndReasonNames::name,
+                std::string_view("ended"));
 }
 
 std::optional<EndReason> endReasonFromInt(std::int64_t value) {
@@ -68,15 +74,13 @@ std::optional<EndReason> endReasonFromInt(std::int64_t value) {
 }
 
 std::string_view rulesetName(Ruleset r) {
-  for (const auto& n : kRulesets)
-    if (n.value == r) return n.name;
-  return "fastfiz";
+  return lookup(kRulesets, &RulesetNames::value, r, &RulesetNames::name,
+                std::string_view("fastfiz"));
 }
 
 std::optional<Ruleset> rulesetFromName(std::string_view name) {
-  for (const auto& n : kRulesets)
-    if (n.name == name) return n.value;
-  return std::nullopt;
+  return lookup(kRulesets, &RulesetNames::name, name, &RulesetNames::value,
+                std::optional<Ruleset>());
 }
 
 }  // namespace ghostball::rules
