@@ -9,12 +9,12 @@
 #include "agent/inverse/collision_inverse.h"
 #include "agent/inverse/motion_inverse.h"
 #include "agent/inverse/rail_inverse.h"
-#include "tests/support/round_trip.h"
 #include "agent/inverse/shot_inverse.h"
 #include "physics/collisions.h"
 #include "physics/constants.h"
 #include "physics/motion.h"
 #include "physics/rng.h"
+#include "tests/support/round_trip.h"
 
 using namespace ghostball;
 using namespace ghostball::agent::inverse;

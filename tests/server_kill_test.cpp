@@ -10,9 +10,9 @@
 #include <fstream>
 
 #include "process_support.h"
-#include "tests/support/bot.h"
 #include "server-sim/db.h"
 #include "server_test_support.h"
+#include "tests/support/bot.h"
 
 using namespace server_test;
 using namespace ghostball;

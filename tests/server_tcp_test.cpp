@@ -8,9 +8,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "tests/support/bot.h"
 #include "server-sim/server.h"
 #include "server_test_support.h"
+#include "tests/support/bot.h"
 
 using namespace server_test;
 using namespace ghostball;
