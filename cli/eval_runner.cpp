@@ -15,19 +15,13 @@
 
 #include "agent/players.h"
 #include "cli/eval.h"
+#include "physics/seed_mix.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
 namespace ghostball::cli {
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // The progress line: one updating line on a terminal, a line per 10% (and at the end) otherwise.
 class Progress {
@@ -61,9 +55,9 @@ class Progress {
   int last_ = 0;
 };
 
-TurnLoss classify(const agent::ShotRecord& r) {
+TurnLoss classify(const agent::ShotRecord& r, const agent::RetryPolicy& retry) {
   if (r.timed_out) return TurnLoss::kTime;
-  if (r.decided.decision == rules::Decision::kConcede || r.attempts > 1 + 10 ||
+  if (r.decided.decision == rules::Decision::kConcede || r.attempts > retry.maxSubmissions() ||
       !r.report.physics_executed) {
     return TurnLoss::kConceded;
   }
@@ -120,11 +114,12 @@ const char* lossCauseName(LossCause c) {
 }
 
 std::uint64_t evalGameSeed(std::uint64_t seed, int game) {
-  return splitmix(splitmix(seed) + static_cast<std::uint64_t>(game));
+  return physics::splitmix64(physics::splitmix64(seed) + static_cast<std::uint64_t>(game));
 }
 
 std::uint64_t evalPlayerSeed(std::uint64_t game_seed, int side) {
-  return splitmix(game_seed ^ (0x504C4159ull + static_cast<std::uint64_t>(side)));  // "PLAY"
+  return physics::splitmix64(game_seed ^
+                             (0x504C4159ull + static_cast<std::uint64_t>(side)));  // "PLAY"
 }
 
 const char* turnLossName(TurnLoss l) {
@@ -250,12 +245,13 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       }
       return true;
     }
-    if (!lost[r.shooter]) s.first_loss = classify(r);
+    if (!lost[r.shooter]) s.first_loss = classify(r, lo.retry);
     if (r.report.physics_executed && !r.timed_out && r.state_before != nullptr) {
       const LossCause cause = lossCause(r, lo.ruleset);
       ++s.loss_causes[static_cast<int>(cause)];
       const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
-                               turnLossName(classify(r)) + "; " + lossCauseName(cause) + ")";
+                               turnLossName(classify(r, lo.retry)) + "; " + lossCauseName(cause) +
+                               ")";
       if (visit_previous[r.shooter]) {
         s.lost_positions.push_back(
             {"before lost " + what, rules::formatGameState(*visit_previous[r.shooter])});

@@ -9,63 +9,8 @@ namespace ghostball::server {
 
 using nlohmann::json;
 
-void createSchema(Db& db) {
-  db.exec(R"SQL(
-CREATE TABLE IF NOT EXISTS agents(
-  id INTEGER PRIMARY KEY, name TEXT NOT NULL, config TEXT NOT NULL DEFAULT '',
-  owner TEXT NOT NULL DEFAULT '', pwhash TEXT, created_at REAL NOT NULL, UNIQUE(name, config));
-CREATE TABLE IF NOT EXISTS tournaments(
-  id INTEGER PRIMARY KEY, name TEXT NOT NULL, games_per_match INTEGER NOT NULL,
-  created_at REAL NOT NULL);
-CREATE TABLE IF NOT EXISTS matches(
-  id INTEGER PRIMARY KEY, tournament_id INTEGER REFERENCES tournaments(id),
-  agent1 INTEGER NOT NULL REFERENCES agents(id), agent2 INTEGER NOT NULL REFERENCES agents(id),
-  games INTEGER NOT NULL, game_type INTEGER NOT NULL DEFAULT 1, ruleset TEXT NOT NULL,
-  noise1 TEXT NOT NULL, noise2 TEXT NOT NULL, clock REAL NOT NULL, mode TEXT NOT NULL,
-  seed INTEGER NOT NULL, status TEXT NOT NULL, created_at REAL NOT NULL, finished_at REAL);
-CREATE TABLE IF NOT EXISTS games(
-  id INTEGER PRIMARY KEY, match_id INTEGER NOT NULL REFERENCES matches(id),
-  game_no INTEGER NOT NULL, player1 INTEGER NOT NULL, player2 INTEGER NOT NULL,
-  status TEXT NOT NULL, winner INTEGER, end_reason INTEGER, started_at REAL NOT NULL,
-  ended_at REAL, UNIQUE(match_id, game_no));
-CREATE TABLE IF NOT EXISTS states(
-  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id), seq INTEGER NOT NULL,
-  agent_id INTEGER, state_info TEXT NOT NULL, state_json TEXT NOT NULL,
-  time_left REAL NOT NULL, time_left_opp REAL NOT NULL, created_at REAL NOT NULL,
-  UNIQUE(game_id, seq));
-CREATE TABLE IF NOT EXISTS shots(
-  id INTEGER PRIMARY KEY, game_id INTEGER NOT NULL REFERENCES games(id),
-  state_id INTEGER NOT NULL REFERENCES states(id), agent_id INTEGER NOT NULL,
-  a REAL, b REAL, theta REAL, phi REAL, v REAL,
-  na REAL, nb REAL, ntheta REAL, nphi REAL, nv REAL,
-  cue_x REAL, cue_y REAL, ball INTEGER, pocket INTEGER, decision INTEGER,
-  time_spent_client REAL, time_spent REAL, result TEXT NOT NULL, foul INTEGER NOT NULL DEFAULT 0,
-  summary TEXT, created_at REAL NOT NULL);
-CREATE INDEX IF NOT EXISTS shots_game ON shots(game_id);
-CREATE INDEX IF NOT EXISTS states_game ON states(game_id);
-CREATE INDEX IF NOT EXISTS games_match ON games(match_id);
-)SQL");
-}
-
 double nowEpoch() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-const char* matchModeName(MatchMode m) {
-  return m == MatchMode::kWinOffBreak ? "win_off_break" : "normal";
-}
-std::optional<MatchMode> matchModeFromName(std::string_view s) {
-  if (s == "normal") return MatchMode::kNormal;
-  if (s == "win_off_break") return MatchMode::kWinOffBreak;
-  return std::nullopt;
-}
-const char* rulesetName(rules::Ruleset r) {
-  return r == rules::Ruleset::kBca ? "bca" : "fastfiz";
-}
-std::optional<rules::Ruleset> rulesetFromName(std::string_view s) {
-  if (s == "fastfiz") return rules::Ruleset::kFastFiz;
-  if (s == "bca") return rules::Ruleset::kBca;
-  return std::nullopt;
 }
 
 namespace {
@@ -117,7 +62,7 @@ MatchSpec matchSpecFromJson(const json& a) {
         throw std::invalid_argument("games: an integer 1..100000");
       m.games = v.get<int>();
     } else if (k == "ruleset") {
-      auto r = v.is_string() ? rulesetFromName(v.get<std::string>()) : std::nullopt;
+      auto r = v.is_string() ? rules::rulesetFromName(v.get<std::string>()) : std::nullopt;
       if (!r) throw std::invalid_argument("ruleset: fastfiz or bca");
       m.ruleset = *r;
     } else if (k == "noise") {
@@ -169,7 +114,7 @@ std::int64_t createMatch(Db& db, const MatchSpec& spec) {
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
         "clock, mode, seed, status, created_at) "
         "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'scheduled', ?11)")
-      .args(spec.tournament_id, a1, a2, spec.games, rulesetName(spec.ruleset),
+      .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
             matchModeName(spec.mode), static_cast<std::int64_t>(spec.seed), nowEpoch())
       .run();

@@ -33,7 +33,7 @@ std::string formatEvent(const AgentEvent& e) {
       break;
     case AgentEvent::Kind::kGameEnded:
       os << "event=game_ended game_id=" << e.game_id << " won=" << (e.won ? 1 : 0)
-         << " end_reason=" << e.end_reason << " shots=" << e.shots;
+         << " end_reason=" << static_cast<int>(e.end_reason) << " shots=" << e.shots;
       break;
     case AgentEvent::Kind::kFatal:
       os << "event=fatal";
@@ -370,10 +370,16 @@ void AgentClient::onSubmitted(rules::GameShot shot,
       return;
     case protocol::SubmitStatus::kShotImpossibleResubmit:
       job_->answer.reset();
-      if (++job_->retries > options_.max_retries) {
-        submit(concession());
-      } else {
-        compute();
+      switch (options_.retry.afterImpossible(++job_->retries)) {
+        case RetryAction::kResubmit:
+          submit(shot);
+          return;
+        case RetryAction::kDecideAgain:
+          compute();
+          return;
+        case RetryAction::kConcede:
+          submit(concession());
+          return;
       }
       return;
     case protocol::SubmitStatus::kTimeExpired:
