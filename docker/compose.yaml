@@ -1,5 +1,7 @@
 # A server and two agents playing a match (docker/README.md):
-#   docker compose -f docker/compose.yaml up --build
+#   docker compose -f docker/compose.yaml -p ghostball up --build
+# (docker/compose.host.yaml: the same match on the host's network, for an engine without
+# bridge networking.)
 # The records are in the ghostball-data volume; the viewer (and FastFiz's /api.pl) on
 # http://localhost:8080/, the JSON agent protocol on localhost:4590.
 x-agent: &agent
@@ -45,16 +47,22 @@ services:
               "--clock", "600", "alice", "bob"]
     restart: "no"
 
+  # alice plays the jpool planner with the parameter file the image carries (the built-in
+  # defaults as a file: a copy to edit for other play styles), at most 2 s per decision.
   alice:
     <<: *agent
     command: ["--host", "server", "--port", "4590", "--name", "alice",
-              "--password", "${ALICE_PASSWORD:-alice-secret}", "--player", "greedy"]
+              "--password", "${ALICE_PASSWORD:-alice-secret}",
+              "--player", "${ALICE_PLAYER:-jpool}",
+              "--params", "/usr/local/share/ghostball/planner/default_params.json",
+              "--max-think", "${ALICE_MAX_THINK:-2}"]
 
   # bob speaks FastFiz's XML-RPC API, as an old FastFiz client would.
   bob:
     <<: *agent
     command: ["--xmlrpc", "http://server:8080/api.pl", "--name", "bob",
-              "--password", "${BOB_PASSWORD:-bob-secret}", "--player", "greedy", "--seed", "2"]
+              "--password", "${BOB_PASSWORD:-bob-secret}", "--player", "${BOB_PLAYER:-greedy}",
+              "--seed", "2"]
 
 volumes:
   ghostball-data:
