@@ -18,9 +18,13 @@ x-agent: &agent
   # A failed agent (e.g. the server gone for good) is started again; killing the server makes
   # neither exit: both agents retry until it is back.
   restart: on-failure
+  # After `match` has scheduled the match: an agent registering while create-match adds the
+  # same agents is refused as "Bad password" (a race in the server, see docker/README.md).
   depends_on:
     server:
       condition: service_healthy
+    match:
+      condition: service_completed_successfully
 
 services:
   server:

@@ -11,9 +11,13 @@ x-agent: &agent
     target: agent
   image: ghostball-agent:latest
   restart: on-failure
+  # After `match` has scheduled the match: an agent registering while create-match adds the
+  # same agents is refused as "Bad password" (a race in the server, see docker/README.md).
   depends_on:
     server:
       condition: service_healthy
+    match:
+      condition: service_completed_successfully
 
 services:
   server:
