@@ -201,6 +201,9 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
+# A CI timeout or ^C still cleans up: exit, so that the EXIT trap runs.
+trap 'exit 143' TERM
+trap 'exit 130' INT
 
 # --- the base images debian:12 and debian:12-slim, from Debian's packages
 make_rootfs() {
