@@ -5,19 +5,20 @@
 # of its own (own socket, data and exec roots, no iptables, no bridge: containers use the host's
 # network), a base image made with debootstrap from the mirror apt already uses, the classic
 # builder (BuildKit would pull its frontend image). Then:
-#   build the server and agent targets; play a 4-game match with docker/compose.host.yaml
-#   (alice on the JSON protocol, bob on FastFiz's XML-RPC API with the jpool planner and the
-#   image's parameter file), free loopback ports, the records on a named volume; SIGKILL the
-#   server container mid-match and start it again on the same volume; require all 4 games
-#   finished in `ghostball-server results`; export a game; GET /api/health from the host;
-#   print image sizes, layers and the time of every step.
+#   build the build stage and the server and agent targets; check the images' files; play a
+#   4-game match with docker/compose.host.yaml (alice on the JSON protocol with the jpool
+#   planner and the image's parameter file, bob on FastFiz's XML-RPC API), free loopback
+#   ports, the records on a named volume; SIGKILL the server container after the first
+#   finished game and start it again on the same volume; require all 4 games finished in
+#   `ghostball-server results`; export a game; GET /api/health from the host; print image
+#   sizes, layers and the time of every step. docker/README.md lists the steps.
 # Any failing step fails the script; the EXIT trap removes the containers and the volume and
 # stops the daemon by its PID.
 #
 # The base image and the daemon's data root (images, build cache) are kept in
 # $GHOSTBALL_DOCKER_CACHE (default /var/cache/ghostball-docker, outside the clone), so a second
-# run on the same machine skips debootstrap and reuses unchanged layers. A run on a fresh machine
-# does everything.
+# run on the same machine skips debootstrap and reuses unchanged layers (about 1 GB on disk).
+# A run on a fresh machine does everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo="$(pwd)"
