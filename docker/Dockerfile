@@ -14,7 +14,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       cmake ninja-build g++ pkg-config \
       libeigen3-dev libgsl-dev libboost-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev \
-      libsqlite3-dev libsodium-dev libxmlrpc-c++8-dev \
+      libsqlite3-dev libsodium-dev libxmlrpc-c++8-dev zlib1g-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 # Only what CMake configures (every directory the top CMakeLists.txt adds), so that editing
@@ -27,6 +27,8 @@ COPY agent/ agent/
 COPY server-sim/ server-sim/
 COPY cli/ cli/
 COPY tests/ tests/
+COPY bench/ bench/
+COPY cmake/ cmake/
 # Parallel compile jobs (empty: Ninja's default, the CPU count + 2).
 ARG JOBS=
 RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
