@@ -129,3 +129,11 @@ endforeach()
 set_tests_properties("pinned: bench physics signature"
   "pinned: jpool decisions on the run-out positions, 1 threads"
   "pinned: jpool decisions on the run-out positions, 4 threads" PROPERTIES LABELS pinned TIMEOUT 600)
+
+# The XML-RPC agent builds its player with the player options (--params, --threads) like the
+# JSON one: a parameter file that does not load is an error (exit 2) before anything connects.
+# (It used to be ignored: the agent then polled the URL for ever with the default parameters.)
+add_test(NAME "ghostball-agent --xmlrpc refuses a bad --params file before connecting"
+  COMMAND sh -c "$<TARGET_FILE:ghostball-agent> --xmlrpc http://127.0.0.1:9/api.pl --name x --password y --player jpool --params /nonexistent/params.json; test $? -eq 2")
+set_tests_properties("ghostball-agent --xmlrpc refuses a bad --params file before connecting"
+  PROPERTIES TIMEOUT 30)

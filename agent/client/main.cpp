@@ -72,6 +72,16 @@ int main(int argc, char** argv) {
   o.connection.request_timeout = std::chrono::milliseconds(request_timeout_ms);
   o.connection.keepalive_interval = std::chrono::milliseconds(keepalive_ms);
 
+  // One player for both protocols, with its options (--params, --threads): a bad parameter
+  // file is an error before anything connects.
+  std::unique_ptr<agent::Player> chosen;
+  try {
+    chosen = agent::makePlayer(player, seed, player_options);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+
   if (!xmlrpc_url.empty()) {
     static std::atomic<bool> stop{false};
     std::signal(SIGINT, [](int) { stop.store(true); });
@@ -86,19 +96,12 @@ int main(int argc, char** argv) {
     x.request_timeout = o.connection.request_timeout;
     x.clock_margin = o.clock_margin;
     x.max_think = o.max_think;
-    agent::XmlRpcAgent xa(agent::makePlayer(player, seed), x);
+    agent::XmlRpcAgent xa(std::move(chosen), x);
     return xa.run(
         stop, [](const agent::AgentEvent& e) { std::cout << agent::formatEvent(e) << std::endl; });
   }
 
   boost::asio::io_context io;  // the I/O thread is this one; the player has its own worker
-  std::unique_ptr<agent::Player> chosen;
-  try {
-    chosen = agent::makePlayer(player, seed, player_options);
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
   auto client = agent::AgentClient::create(io.get_executor(), std::move(chosen), o);
   int status = 0;
   client->setEventHandler([](const agent::AgentEvent& e) {
