@@ -509,7 +509,8 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
     for (int k = 0; k < state.count; ++k) {
       Ball& b = state.balls[k];
       if (isMoving(b.state)) moved |= 1u << k;
-      if (isInPlay(b.state) && !advance(b, dt)) {
+      // advance() leaves a resting ball as it is: only moving and spinning ones are advanced.
+      if ((isMoving(b.state) || b.state == BallState::kSpinning) && !advance(b, dt)) {
         out.error = ShotError::kZeroVector;
         return out;
       }
