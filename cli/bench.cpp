@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/fnv1a.h"
 #include "cli/json_io.h"
 #include "cli/oracle.h"
 #include "physics/constants.h"
@@ -36,15 +37,8 @@ double uniform(Rng& rng, double lo, double hi) {
 }
 
 // FNV-1a over the bytes of the final positions and states.
-struct Hasher {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) {
-      h ^= b[k];
-      h *= 1099511628211ull;
-    }
-  }
+struct Hasher : Fnv1a {
+  using Fnv1a::add;
   void add(const TableState& s) {
     for (const Ball& ball : s) {
       add(&ball.pos.x, sizeof(double));

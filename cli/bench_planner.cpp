@@ -1,45 +1,19 @@
 #include "cli/bench_planner.h"
 
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <ostream>
-#include <sstream>
-#include <stdexcept>
 
 #include "agent/planner/jpool_player.h"
 #include "cli/eval.h"
+#include "cli/fnv1a.h"
 #include "physics/noise.h"
 
 namespace ghostball::cli {
-namespace {
-
-// FNV-1a, over the bytes of each value in turn.
-struct DecisionHasher {
-  std::uint64_t h = 1469598103934665603ull;
-  template <class T>
-  void add(const T& value) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
-    for (std::size_t k = 0; k < sizeof value; ++k) {
-      h ^= bytes[k];
-      h *= 1099511628211ull;
-    }
-  }
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
 
 PlannerBenchResult runPlannerBench(const PlannerBenchOptions& o, std::ostream* verbose) {
-  const auto positions = parsePositions(readFile(o.positions), o.positions);
+  const auto positions = readPositionsFile(o.positions);
   agent::planner::PlannerParams params;
   if (!o.params_file.empty()) params = agent::planner::loadParams(o.params_file);
   // No deadline: the search stops at its sample budget only, whatever the machine's speed.
@@ -50,26 +24,26 @@ PlannerBenchResult runPlannerBench(const PlannerBenchOptions& o, std::ostream* v
   const int n = o.count > 0 ? std::min<int>(o.count, static_cast<int>(positions.size()))
                             : static_cast<int>(positions.size());
   PlannerBenchResult r;
-  DecisionHasher hash;
+  Fnv1a hash;
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < n; ++k) {
     const agent::planner::Plan plan =
         planner.plan(positions[static_cast<std::size_t>(k)], noise, agent::Clock::unlimited(),
                      static_cast<std::uint64_t>(k));
     const rules::GameShot& s = plan.shot;
-    hash.add(s.params.a);
-    hash.add(s.params.b);
-    hash.add(s.params.theta);
-    hash.add(s.params.phi);
-    hash.add(s.params.v);
-    hash.add(static_cast<int>(s.ball));
-    hash.add(static_cast<int>(s.pocket));
-    hash.add(plan.place_cue);
+    hash.addValue(s.params.a);
+    hash.addValue(s.params.b);
+    hash.addValue(s.params.theta);
+    hash.addValue(s.params.phi);
+    hash.addValue(s.params.v);
+    hash.addValue(static_cast<int>(s.ball));
+    hash.addValue(static_cast<int>(s.pocket));
+    hash.addValue(plan.place_cue);
     if (plan.place_cue) {
-      hash.add(s.cue_x);
-      hash.add(s.cue_y);
+      hash.addValue(s.cue_x);
+      hash.addValue(s.cue_y);
     }
-    hash.add(static_cast<int>(s.decision));
+    hash.addValue(static_cast<int>(s.decision));
     ++r.decisions;
     r.samples += plan.total_samples;
     if (verbose) {

@@ -302,11 +302,9 @@ ConformReport conformPhysics(const json& fixture) {
 }
 
 ConformReport conformFile(const std::string& path) {
-  const auto ends_with = [&](std::string_view suffix) {
-    return path.size() >= suffix.size() &&
-           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".txt.gz") || ends_with(".txt")) return conformOracle(readOracleFile(path));
+  if (path.ends_with(".txt.gz") || path.ends_with(".txt")) {
+    return conformOracle(readOracleFile(path));
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   json fixture;

@@ -164,6 +164,8 @@ void printMatch(std::ostream& os, const EvalOptions& o, const MatchResult& r);
 // with '#' are skipped. Throws std::invalid_argument naming the line number and the parse error,
 // or a state that does not require a shot.
 std::vector<rules::GameState> parsePositions(const std::string& text, const std::string& name);
+// parsePositions of a file's contents; throws std::runtime_error if it cannot be read.
+std::vector<rules::GameState> readPositionsFile(const std::string& path);
 
 struct RunoutResult {
   int positions = 0;

@@ -30,12 +30,6 @@ struct EvalCli {
 
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 void writeText(const std::string& path, const std::string& text) {
   if (path.empty()) return;
   std::ofstream out(path);
@@ -172,8 +166,7 @@ std::optional<int> runEvalCli(const EvalCli& c) {
     return 0;
   }
   if (*c.runout) {
-    const std::vector<rules::GameState> positions =
-        parsePositions(readFile(c.runout_file), c.runout_file);
+    const std::vector<rules::GameState> positions = readPositionsFile(c.runout_file);
     const RunoutResult r = evalRunout(c.runout_o, positions);
     printRunout(std::cout, c.runout_o, r);
     writeJson(c.runout_o.json, runoutJson(c.runout_o, r));

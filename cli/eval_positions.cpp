@@ -1,5 +1,7 @@
 // Position files for `ghostball eval runout`: reading them (with line-numbered errors) and
 // generating them reproducibly.
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,6 +11,13 @@
 #include "rules/game_codec.h"
 
 namespace ghostball::cli {
+
+std::vector<rules::GameState> readPositionsFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return parsePositions({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
+                        path);
+}
 
 std::vector<rules::GameState> parsePositions(const std::string& text, const std::string& name) {
   std::vector<rules::GameState> out;
