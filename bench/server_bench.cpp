@@ -21,8 +21,8 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
-#include "tests/support/bot.h"
 #include "server-sim/server.h"
+#include "tests/support/bot.h"
 
 using namespace ghostball;
 using namespace ghostball::server;
@@ -56,10 +56,12 @@ Run play(int games, const std::string& tag) {
 
   std::vector<std::int64_t> matches;
   for (int i = 0; i < games; ++i) {
-    auto r = server.admin("create_match",
-                          json{{"agents", {"a" + std::to_string(i), "b" + std::to_string(i)}},
-                               {"games", 1},
-                               {"seed", 1000 + i}});
+    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    const std::string pw = BotOptions{}.password;  // the bots log in with the default
+    auto r = server.admin("create_match", json{{"agents", {a, b}},
+                                               {"games", 1},
+                                               {"seed", 1000 + i},
+                                               {"credentials", {{a, pw}, {b, pw}}}});
     if (!r) std::exit(1);
     matches.push_back(r.value()["match_id"].get<std::int64_t>());
   }

@@ -27,6 +27,7 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
+#include "protocol/admin_token.h"
 #include "protocol/client_connection.h"
 #include "protocol/messages.h"
 #include "rules/names.h"
@@ -170,7 +171,7 @@ class AdminClient {
     thread_.join();
   }
 
-  void connect(const std::string& port) {
+  void connect(const std::string& port, const std::string& admin_token) {
     protocol::ClientOptions o;
     o.keepalive_interval = std::chrono::milliseconds(5'000);
     conn_ = protocol::ClientConnection::create(io_.get_executor(), o);
@@ -181,6 +182,7 @@ class AdminClient {
     std::promise<protocol::Result<protocol::HelloResult>> h;
     protocol::Hello hello;
     hello.client = "ghostball-match/0.1.0";
+    hello.admin_token = admin_token;
     conn_->hello(hello,
                  [&h](protocol::Result<protocol::HelloResult> r) { h.set_value(std::move(r)); });
     auto hr = h.get_future().get();
@@ -380,7 +382,8 @@ int runMatch(const MatchOptions& o) {
     }
 
     AdminClient admin;
-    admin.connect(port);
+    // The server wrote its admin token beside the database before it listened.
+    admin.connect(port, protocol::readAdminToken(protocol::adminTokenPath(db.string())));
     const json created = admin.call("create_match", {{"agents", {names[0], names[1]}},
                                                      {"games", o.games},
                                                      {"clock", o.clock},

@@ -12,6 +12,8 @@ add_library(ghostball_protocol_wire
   line_framing.cpp
   envelope.cpp
   json_reader.cpp
+  display_text.cpp
+  admin_token.cpp
   state_json.cpp
   messages.cpp
   xmlrpc_guard.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "protocol/display_text.h"
 #include "protocol/envelope.h"
 
 namespace ghostball::protocol::detail {
@@ -180,12 +181,9 @@ std::string JsonReader::checkString(const json& v, std::string_view key, std::si
     return {};
   }
   if (no_control) {
-    for (const char c : s) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u < 0x20 || u == 0x7F) {
-        fail(ErrorCode::kBadRequest, fieldPath(key) + ": control characters are not allowed");
-        return {};
-      }
+    if (auto problem = displayTextProblem(s, fieldPath(key), min_bytes, max_bytes)) {
+      fail(ErrorCode::kBadRequest, *problem);
+      return {};
     }
   }
   return s;

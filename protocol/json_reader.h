@@ -35,8 +35,8 @@ class JsonReader {
   // Finite numbers (integers too) in [lo, hi].
   double number(std::string_view key, double lo, double hi);
   bool boolean(std::string_view key);
-  // UTF-8 (already checked by the framing/parser) of [min, max] bytes; `no_control` refuses
-  // bytes below 0x20 and 0x7F.
+  // UTF-8 (already checked by the framing/parser) of [min, max] bytes; `no_control` applies
+  // the display-text rule (protocol/display_text.h: no C0/C1 controls, no bidi overrides).
   std::string string(std::string_view key, std::size_t min_bytes, std::size_t max_bytes,
                      bool no_control = false);
   std::optional<std::string> optionalString(std::string_view key, std::size_t min_bytes,

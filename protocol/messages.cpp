@@ -34,6 +34,7 @@ json encode(const Hello& m) {
   j["protocol"] = m.protocol;
   j["version"] = m.version;
   if (!m.client.empty()) j["client"] = m.client;
+  if (!m.admin_token.empty()) j["admin_token"] = m.admin_token;
   return j;
 }
 
@@ -157,6 +158,7 @@ Result<Message> decodeHello(JsonReader& r) {
   // helloMismatch) rather than a range error; likewise unknown fields are tolerated here only.
   m.version = static_cast<int>(r.integer("version", 0, 1'000'000));
   m.client = r.optionalString("client", 0, kMaxSoftwareBytes).value_or("");
+  m.admin_token = r.optionalString("admin_token", 1, kMaxPasswordBytes, true).value_or("");
   if (r.failed()) return *r.error();
   return Message(std::move(m));
 }

@@ -65,6 +65,9 @@ struct Hello {
   std::string protocol{kProtocolName};
   int version = kProtocolVersion;  // 1..1000
   std::string client;              // free text, e.g. "ghostball-agent/0.1.0" (optional)
+  // The server's admin token (optional, 1..256 bytes): a session that says hello with it may
+  // send admin requests; a wrong one is refused (forbidden). Agents leave it empty.
+  std::string admin_token;
   bool operator==(const Hello&) const = default;
 };
 

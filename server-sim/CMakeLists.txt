@@ -24,8 +24,8 @@ target_include_directories(ghostball_records PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE3
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
 
-add_library(ghostball_server game_store.cpp records.cpp password.cpp server.cpp
-  server_requests.cpp server_admin.cpp)
+add_library(ghostball_server game_store.cpp records.cpp agent_registry.cpp password.cpp
+  credentials.cpp server.cpp server_requests.cpp server_admin.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)

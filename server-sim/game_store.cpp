@@ -242,13 +242,6 @@ std::optional<AgentLogin> GameStore::agentLogin(const std::string& name,
   return login;
 }
 
-void GameStore::setFirstPassword(std::int64_t agent_id, const std::string& pwhash,
-                                 const std::string& owner) {
-  db_->prepare("UPDATE agents SET pwhash=?2, owner=?3 WHERE id=?1 AND pwhash IS NULL")
-      .args(agent_id, pwhash, owner)
-      .run();
-}
-
 void GameStore::insertAgentIfNew(const std::string& name, const std::string& config,
                                  const std::string& owner, const std::string& pwhash) {
   db_->prepare(

@@ -35,7 +35,7 @@ struct StoredMatch {
 
 struct AgentLogin {
   std::int64_t id = 0;
-  std::optional<std::string> pwhash;  // nullopt: created by an admin, no password yet
+  std::optional<std::string> pwhash;  // nullopt: a password-less agent of an older build
 };
 
 class GameStore {
@@ -64,7 +64,6 @@ class GameStore {
 
   // Agents
   std::optional<AgentLogin> agentLogin(const std::string& name, const std::string& config);
-  void setFirstPassword(std::int64_t agent_id, const std::string& pwhash, const std::string& owner);
   void insertAgentIfNew(const std::string& name, const std::string& config,
                         const std::string& owner, const std::string& pwhash);
 

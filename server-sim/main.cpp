@@ -1,10 +1,15 @@
 // ghostball-server: the reference server (serve) and its administration on the database file
 // (create-match, create-tournament, results, export-game). A running server picks up matches
 // created by the admin subcommands within its poll interval.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,6 +17,10 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "protocol/admin_token.h"
+#include "protocol/display_text.h"
+#include "server-sim/agent_registry.h"
+#include "server-sim/credentials.h"
 #include "server-sim/game_store.h"
 #include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
@@ -55,6 +64,49 @@ json matchJson(const MatchArgs& m) {
          {"clock", m.clock}, {"mode", m.mode},       {"seed", m.seed}};
   if (!m.noise2.empty()) j["noise2"] = m.noise2;
   return j;
+}
+
+// --credential REF=VAR: the password of agent REF, if the command creates it, from the
+// environment variable VAR (a password on the command line would show in `ps`).
+std::map<std::string, std::string> credentialsFromEnv(const std::vector<std::string>& specs) {
+  std::map<std::string, std::string> out;
+  for (const auto& spec : specs) {
+    const auto eq = spec.rfind('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw std::invalid_argument("--credential " + spec + ": expected NAME[:CONFIG]=ENVVAR");
+    const AgentRef ref = parseAgentRef(spec.substr(0, eq));
+    if (ref.id) throw std::invalid_argument("--credential: name an agent, not an id");
+    const char* value = std::getenv(spec.substr(eq + 1).c_str());
+    if (value == nullptr || *value == '\0')
+      throw std::invalid_argument("--credential: environment variable " + spec.substr(eq + 1) +
+                                  " is not set");
+    out[ref.text()] = value;
+  }
+  return out;
+}
+
+// The agents a command created: on stderr (a generated password is shown this once) and, with
+// --credentials-out, as JSON in a 0600 file.
+void reportNewAgents(const AgentProvisioning& p, const std::string& out_file) {
+  json all = json::array();
+  for (const auto& c : p.created) {
+    all.push_back(toJson(c));
+    const std::string who =
+        protocol::escapeForDisplay(AgentRef{std::nullopt, c.name, c.config}.text());
+    if (c.generated)
+      std::fprintf(stderr, "new agent %lld %s: password %s (shown once)\n",
+                   static_cast<long long>(c.agent_id), who.c_str(), c.password.c_str());
+    else
+      std::fprintf(stderr, "new agent %lld %s: the password given with --credential\n",
+                   static_cast<long long>(c.agent_id), who.c_str());
+  }
+  if (out_file.empty()) return;
+  const int fd = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (fd < 0) throw std::runtime_error("--credentials-out " + out_file + ": cannot create");
+  const std::string text = all.dump(1) + "\n";
+  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  ::close(fd);
+  if (!ok) throw std::runtime_error("--credentials-out " + out_file + ": write failed");
 }
 
 // Atomically (write, then rename), so a reader never sees a partial number.
@@ -111,16 +163,31 @@ int main(int argc, char** argv) {
   bool no_admin = false;
   serve->add_flag("--no-admin", no_admin,
                   "refuse admin requests on the agent port (use the subcommands on the file)");
+  std::string admin_token_file;
+  serve->add_option("--admin-token-file", admin_token_file,
+                    "the admin token (created 0600 if missing; default: <db>.admin-token); an "
+                    "admin session says hello with it");
   serve->add_flag("--fast-kdf", fast_kdf,
                   "hash passwords at libsodium's minimal cost (tests and benchmarks only)");
 
+  // Agents are named NAME, NAME:CONFIG (FastFiz's identity) or #ID. One that does not exist is
+  // created with the password from --credential, else a generated one printed once.
+  std::vector<std::string> credential_specs;
+  std::string credentials_out;
+  const auto addCredentialOptions = [&](CLI::App* sub) {
+    sub->add_option("--credential", credential_specs,
+                    "NAME[:CONFIG]=ENVVAR: a new agent's password from the environment");
+    sub->add_option("--credentials-out", credentials_out,
+                    "write the new agents and their passwords here (JSON, mode 0600)");
+  };
   auto* cm = app.add_subcommand("create-match", "schedule a match between two agents");
   std::string a1, a2;
   MatchArgs margs;
   cm->add_option("--db", db, "SQLite database file");
-  cm->add_option("agent1", a1, "first agent's name (breaks game 1)")->required();
-  cm->add_option("agent2", a2, "second agent's name")->required();
+  cm->add_option("agent1", a1, "first agent: NAME[:CONFIG] or #ID (breaks game 1)")->required();
+  cm->add_option("agent2", a2, "second agent: NAME[:CONFIG] or #ID")->required();
   addMatchOptions(cm, margs);
+  addCredentialOptions(cm);
 
   auto* ct = app.add_subcommand("create-tournament", "schedule a round robin");
   std::vector<std::string> agents;
@@ -128,8 +195,19 @@ int main(int argc, char** argv) {
   MatchArgs targs;
   ct->add_option("--db", db, "SQLite database file");
   ct->add_option("--name", tname, "tournament name");
-  ct->add_option("agents", agents, "agent names")->required()->expected(2, 1000);
+  ct->add_option("agents", agents, "agents: NAME[:CONFIG] or #ID")->required()->expected(2, 1000);
   addMatchOptions(ct, targs);
+  addCredentialOptions(ct);
+
+  auto* aa = app.add_subcommand("add-agent", "create an agent with a password (or reset one's)");
+  std::string new_agent;
+  std::string password_env;
+  bool reset_password = false;
+  aa->add_option("--db", db, "SQLite database file");
+  aa->add_option("agent", new_agent, "NAME[:CONFIG] (or #ID with --reset)")->required();
+  aa->add_option("--password-env", password_env,
+                 "take the password from this environment variable (default: generate one)");
+  aa->add_flag("--reset", reset_password, "set a new password for an existing agent");
 
   auto* rs = app.add_subcommand("results", "print a results table");
   std::int64_t match_id = 0, tournament_id = 0;
@@ -161,6 +239,10 @@ int main(int argc, char** argv) {
       o.workers = workers;
       if (fast_kdf) o.kdf = KdfCost::minimal();
       o.allow_admin = !no_admin;
+      if (o.allow_admin) {
+        if (admin_token_file.empty()) admin_token_file = protocol::adminTokenPath(db);
+        o.admin_token = loadOrCreateAdminToken(admin_token_file);
+      }
       Server server(o);
       if (auto e = server.start()) {
         std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());
@@ -187,6 +269,8 @@ int main(int argc, char** argv) {
       }
       writePortFile(port_file, server.port());
       std::printf("ghostball-server listening on %s:%u\n", host.c_str(), server.port());
+      if (o.allow_admin)
+        std::printf("ghostball-server admin token in %s\n", admin_token_file.c_str());
       if (web) {
         std::printf("ghostball-server viewer at http://%s:%u/\n", http_address.c_str(),
                     web->port());
@@ -204,12 +288,50 @@ int main(int argc, char** argv) {
     if (cm->parsed()) {
       json j = matchJson(margs);
       j["agents"] = json::array({a1, a2});
-      std::printf("%lld\n", static_cast<long long>(createMatch(database, matchSpecFromJson(j))));
+      AgentProvisioning provisioning;
+      provisioning.passwords = credentialsFromEnv(credential_specs);
+      const auto id = createMatch(database, matchSpecFromJson(j), provisioning);
+      reportNewAgents(provisioning, credentials_out);
+      std::printf("%lld\n", static_cast<long long>(id));
     } else if (ct->parsed()) {
       json j = matchJson(targs);
       j["agents"] = json::array({"_a", "_b"});
-      std::printf("%lld\n", static_cast<long long>(
-                                createTournament(database, tname, agents, matchSpecFromJson(j))));
+      std::vector<AgentRef> refs;
+      for (const auto& a : agents) refs.push_back(parseAgentRef(a));
+      AgentProvisioning provisioning;
+      provisioning.passwords = credentialsFromEnv(credential_specs);
+      const auto id = createTournament(database, tname, refs, matchSpecFromJson(j), provisioning);
+      reportNewAgents(provisioning, credentials_out);
+      std::printf("%lld\n", static_cast<long long>(id));
+    } else if (aa->parsed()) {
+      const AgentRef ref = parseAgentRef(new_agent);
+      std::string password;
+      if (!password_env.empty()) {
+        const char* v = std::getenv(password_env.c_str());
+        if (v == nullptr || *v == '\0')
+          throw std::invalid_argument("--password-env: " + password_env + " is not set");
+        password = v;
+      }
+      const bool generated = password.empty();
+      if (generated) password = newAgentPassword();
+      std::int64_t id = 0;
+      if (reset_password) {
+        id = setAgentPassword(database, ref, password, KdfCost::interactive());
+      } else {
+        if (ref.id) throw std::invalid_argument("add-agent: name the new agent, not an id");
+        AgentProvisioning provisioning;
+        provisioning.passwords[ref.text()] = password;
+        Db::Tx tx(database);
+        if (findAgent(database, ref.name, ref.config))
+          throw std::invalid_argument("agent " + protocol::escapeForDisplay(ref.text()) +
+                                      " exists (use --reset for a new password)");
+        id = resolveAgent(database, ref, provisioning);
+        tx.commit();
+      }
+      if (generated)
+        std::fprintf(stderr, "agent %lld: password %s (shown once)\n", static_cast<long long>(id),
+                     password.c_str());
+      std::printf("%lld\n", static_cast<long long>(id));
     } else if (rs->parsed()) {
       auto r = results(database, match_id ? std::optional(match_id) : std::nullopt,
                        tournament_id ? std::optional(tournament_id) : std::nullopt);
@@ -220,8 +342,8 @@ int main(int argc, char** argv) {
         for (const auto& m : r["matches"])
           std::printf("match %lld: %s vs %s, %lld/%lld games, %s\n",
                       static_cast<long long>(m["match_id"].get<std::int64_t>()),
-                      m["agent1"].get<std::string>().c_str(),
-                      m["agent2"].get<std::string>().c_str(),
+                      protocol::escapeForDisplay(m["agent1"].get<std::string>()).c_str(),
+                      protocol::escapeForDisplay(m["agent2"].get<std::string>()).c_str(),
                       static_cast<long long>(m["games_done"].get<std::int64_t>()),
                       static_cast<long long>(m["games"].get<std::int64_t>()),
                       m["status"].get<std::string>().c_str());

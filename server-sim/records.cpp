@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "protocol/display_text.h"
+
 namespace ghostball::server {
 
 using nlohmann::json;
@@ -41,22 +43,18 @@ std::string agentName(Db& db, std::int64_t id) {
 MatchSpec matchSpecFromJson(const json& a) {
   if (!a.is_object()) throw std::invalid_argument("arguments must be an object");
   MatchSpec m;
-  auto str = [&](const char* k) {
-    if (!a.at(k).is_string()) throw std::invalid_argument(std::string(k) + ": a string");
-    return a.at(k).get<std::string>();
-  };
   for (auto it = a.begin(); it != a.end(); ++it) {
     const std::string& k = it.key();
     const json& v = it.value();
     if (k == "agents") {
-      if (!v.is_array() || v.size() != 2 || !v[0].is_string() || !v[1].is_string())
-        throw std::invalid_argument("agents: two agent names");
-      m.agent1 = v[0].get<std::string>();
-      m.agent2 = v[1].get<std::string>();
+      if (!v.is_array() || v.size() != 2)
+        throw std::invalid_argument("agents: two agents (ids or \"name[:config]\")");
+      m.agent1 = agentRefFromJson(v[0]);
+      m.agent2 = agentRefFromJson(v[1]);
     } else if (k == "agent1") {
-      m.agent1 = str("agent1");
+      m.agent1 = agentRefFromJson(v);
     } else if (k == "agent2") {
-      m.agent2 = str("agent2");
+      m.agent2 = agentRefFromJson(v);
     } else if (k == "games") {
       if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
         throw std::invalid_argument("games: an integer 1..100000");
@@ -85,31 +83,18 @@ MatchSpec matchSpecFromJson(const json& a) {
       throw std::invalid_argument("unknown argument '" + k + "'");
     }
   }
-  if (m.agent1.empty() || m.agent2.empty())
+  if ((!m.agent1.id && m.agent1.name.empty()) || (!m.agent2.id && m.agent2.name.empty()))
     throw std::invalid_argument("two agents are required (agents: [a, b])");
   if (m.agent1 == m.agent2) throw std::invalid_argument("an agent cannot play itself");
   return m;
 }
 
-std::optional<std::int64_t> findAgent(Db& db, const std::string& name, const std::string& config) {
-  auto s = db.prepare("SELECT id FROM agents WHERE name=?1 AND config=?2");
-  s.args(name, config);
-  if (s.step()) return s.integer(0);
-  return std::nullopt;
-}
+namespace {
 
-std::int64_t findOrCreateAgent(Db& db, const std::string& name, const std::string& config) {
-  if (auto id = findAgent(db, name, config)) return *id;
-  db.prepare("INSERT INTO agents(name, config, created_at) VALUES(?1, ?2, ?3)")
-      .args(name, config, nowEpoch())
-      .run();
-  return db.lastInsertId();
-}
-
-std::int64_t createMatch(Db& db, const MatchSpec& spec) {
-  Db::Tx tx(db);
-  const auto a1 = findOrCreateAgent(db, spec.agent1);
-  const auto a2 = findOrCreateAgent(db, spec.agent2);
+std::int64_t insertMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning) {
+  const auto a1 = resolveAgent(db, spec.agent1, provisioning);
+  const auto a2 = resolveAgent(db, spec.agent2, provisioning);
+  if (a1 == a2) throw std::invalid_argument("an agent cannot play itself");
   db.prepare(
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
         "clock, mode, seed, status, created_at) "
@@ -118,26 +103,34 @@ std::int64_t createMatch(Db& db, const MatchSpec& spec) {
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
             matchModeName(spec.mode), static_cast<std::int64_t>(spec.seed), nowEpoch())
       .run();
-  const auto id = db.lastInsertId();
+  return db.lastInsertId();
+}
+
+}  // namespace
+
+std::int64_t createMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning) {
+  Db::Tx tx(db);
+  const auto id = insertMatch(db, spec, provisioning);
   tx.commit();
   return id;
 }
 
-std::int64_t createTournament(Db& db, const std::string& name,
-                              const std::vector<std::string>& agents, MatchSpec spec) {
+std::int64_t createTournament(Db& db, const std::string& name, const std::vector<AgentRef>& agents,
+                              MatchSpec spec, AgentProvisioning& provisioning) {
+  if (auto problem = protocol::displayTextProblem(name, "tournament name"))
+    throw std::invalid_argument(*problem);
   if (agents.size() < 2) throw std::invalid_argument("a tournament needs two agents or more");
   for (std::size_t i = 0; i < agents.size(); ++i)
     for (std::size_t j = i + 1; j < agents.size(); ++j)
-      if (agents[i] == agents[j]) throw std::invalid_argument("duplicate agent " + agents[i]);
-  std::int64_t tid = 0;
-  {
-    Db::Tx tx(db);
-    db.prepare("INSERT INTO tournaments(name, games_per_match, created_at) VALUES(?1, ?2, ?3)")
-        .args(name, spec.games, nowEpoch())
-        .run();
-    tid = db.lastInsertId();
-    tx.commit();
-  }
+      if (agents[i] == agents[j])
+        throw std::invalid_argument("duplicate agent " +
+                                    protocol::escapeForDisplay(agents[i].text()));
+  // One transaction: a tournament is scheduled whole or not at all.
+  Db::Tx tx(db);
+  db.prepare("INSERT INTO tournaments(name, games_per_match, created_at) VALUES(?1, ?2, ?3)")
+      .args(name, spec.games, nowEpoch())
+      .run();
+  const std::int64_t tid = db.lastInsertId();
   std::uint64_t k = 0;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (std::size_t j = i + 1; j < agents.size(); ++j) {
@@ -146,9 +139,10 @@ std::int64_t createTournament(Db& db, const std::string& name,
       m.agent2 = agents[j];
       m.tournament_id = tid;
       m.seed = spec.seed + 7919 * ++k;
-      createMatch(db, m);
+      insertMatch(db, m, provisioning);
     }
   }
+  tx.commit();
   return tid;
 }
 
@@ -235,7 +229,7 @@ std::string formatResultsTable(const json& res) {
   out += line;
   for (const auto& a : res.at("agents")) {
     std::snprintf(line, sizeof line, "%-24s %6lld %6lld %9lld %7lld %6lld %9.3fs\n",
-                  a.at("name").get<std::string>().c_str(),
+                  protocol::escapeForDisplay(a.at("name").get<std::string>()).c_str(),
                   static_cast<long long>(a.at("games").get<std::int64_t>()),
                   static_cast<long long>(a.at("wins").get<std::int64_t>()),
                   static_cast<long long>(a.at("off_break_wins").get<std::int64_t>()),

@@ -4,8 +4,8 @@
 // interval). All functions expect the caller to serialise access to the Db.
 //
 //   agents(id, name, config, owner, pwhash)                FastFiz's identity is (name, config);
-//                                                          pwhash NULL: created by an admin, the
-//                                                          first register_agent sets it
+//                                                          pwhash NULL only in files of older
+//                                                          builds (see agent_registry.h)
 //   tournaments(id, name, games_per_match)
 //   matches(id, tournament_id, agent1, agent2, games, game_type, ruleset, noise1, noise2,
 //           clock, mode, seed, status: scheduled|running|finished)
@@ -28,6 +28,7 @@
 #include "physics/noise.h"
 #include "rules/game_state.h"
 #include "rules/names.h"
+#include "server-sim/agent_registry.h"
 #include "server-sim/db.h"
 #include "server-sim/match_engine.h"
 
@@ -35,11 +36,12 @@ namespace ghostball::server {
 
 double nowEpoch();  // wall clock, seconds since 1970
 
-// What a match plays. Agents are named (name, config "") and created as placeholders if new.
+// What a match plays. Agents are named by id or (name, config) (agent_registry.h); new ones
+// are created with a password (AgentProvisioning).
 
 struct MatchSpec {
-  std::string agent1;
-  std::string agent2;
+  AgentRef agent1;
+  AgentRef agent2;
   int games = 2;
   rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
   physics::Noise noise1 = physics::Noise::fastfiz();  // agent1's
@@ -50,20 +52,17 @@ struct MatchSpec {
   std::optional<std::int64_t> tournament_id;
 };
 
-// Parses admin arguments (JSON object: agent1, agent2 or agents [a, b], games, ruleset, noise
-// (FastFiz noise string or a factor number), noise2, clock, mode, seed). Throws
-// std::invalid_argument with a message on bad input.
+// Parses admin arguments (JSON object: agent1, agent2 or agents [a, b] — each an id or
+// "name[:config]" —, games, ruleset, noise (FastFiz noise string or a factor number), noise2,
+// clock, mode, seed). Throws std::invalid_argument with a message on bad input.
 MatchSpec matchSpecFromJson(const nlohmann::json& args);
 
-std::int64_t findOrCreateAgent(Db& db, const std::string& name, const std::string& config = "");
-std::optional<std::int64_t> findAgent(Db& db, const std::string& name,
-                                      const std::string& config = "");
-// Inserts a scheduled match; returns its id.
-std::int64_t createMatch(Db& db, const MatchSpec& spec);
+// Inserts a scheduled match (creating new agents through `provisioning`); returns its id.
+std::int64_t createMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning);
 // A round robin among `agents` (every pair once); `spec` gives games/noise/clock/... Returns the
-// tournament id; the matches are scheduled.
-std::int64_t createTournament(Db& db, const std::string& name,
-                              const std::vector<std::string>& agents, MatchSpec spec);
+// tournament id; the matches are scheduled. The name follows the display-text rule.
+std::int64_t createTournament(Db& db, const std::string& name, const std::vector<AgentRef>& agents,
+                              MatchSpec spec, AgentProvisioning& provisioning);
 
 // {"agents":[{agent_id,name,games,wins,off_break_wins,shots,fouls,mean_think_s}...],
 //  "matches":[{match_id,status,games,games_done,agent1,agent2}...]} for a match, a tournament

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <sodium.h>
 #include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
 
@@ -18,6 +19,7 @@
 #include "rules/game.h"
 #include "rules/game_codec.h"
 #include "rules/names.h"
+#include "server-sim/credentials.h"
 
 namespace ghostball::server {
 
@@ -31,6 +33,7 @@ Server::~Server() {
 
 std::optional<Error> Server::start() {
   if (started_) return Error{ErrorCode::kBusy, "server already started"};
+  if (options_.admin_token.empty()) options_.admin_token = newAdminToken();
   try {
     store_ = std::make_unique<GameStore>(options_.db_path);
   } catch (const std::exception& e) {
@@ -128,6 +131,12 @@ void Server::stop() {
   poll_timer_.reset();
   store_.reset();
   spdlog::info("ghostball-server stopped");
+}
+
+bool Server::isAdminToken(const std::string& token) const {
+  const std::string& mine = options_.admin_token;
+  return !mine.empty() && token.size() == mine.size() &&
+         sodium_memcmp(token.data(), mine.data(), mine.size()) == 0;
 }
 
 std::shared_ptr<Server::LocalConnection> Server::connectLocal(

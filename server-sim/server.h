@@ -55,7 +55,10 @@ struct ServerOptions {
   std::uint16_t port = 4590;  // 0: any free port (see Server::port())
   int workers = 2;
   protocol::SessionOptions session{};
-  bool allow_admin = true;                               // accept admin requests on the protocol
+  bool allow_admin = true;  // accept admin requests on the protocol (from admin sessions)
+  // What an admin session presents in its hello (protocol Hello::admin_token). Empty: start()
+  // draws a random one (adminToken()); `serve` keeps it in a 0600 file beside the database.
+  std::string admin_token;
   std::chrono::milliseconds max_long_poll{60'000};       // the server's cap on wait_ms
   std::chrono::milliseconds unclaimed_grace{3'600'000};  // FastFiz's 1 h before "crashed"
   std::chrono::milliseconds db_poll{250};  // how often scheduled matches are picked up
@@ -78,6 +81,10 @@ class Server {
   void stop();
 
   std::uint16_t port() const { return port_; }
+  // The token admin sessions must present (after start()).
+  const std::string& adminToken() const { return options_.admin_token; }
+  // Whether `token` is the admin token, compared in constant time.
+  bool isAdminToken(const std::string& token) const;
 
   // Administration (thread-safe, synchronous): create_match, create_tournament, results,
   // export_game, match_status, list_agents. The same commands the protocol's admin message runs.

@@ -68,14 +68,40 @@ json Server::adminLocked(const std::string& command, const json& args) {
   return (this->*(it->second))(args);
 }
 
+namespace {
+
+// The "credentials" argument ({"name[:config]": password} for agents the command creates),
+// taken out of `args`.
+AgentProvisioning takeProvisioning(json& args, KdfCost kdf) {
+  AgentProvisioning p;
+  p.kdf = kdf;
+  if (args.is_object() && args.contains("credentials")) {
+    p.passwords = passwordsFromJson(args["credentials"]);
+    args.erase("credentials");
+  }
+  return p;
+}
+
+// The agents a command created, with their passwords: the only time a generated one is shown.
+json createdAgents(const AgentProvisioning& p) {
+  json out = json::array();
+  for (const auto& c : p.created) out.push_back(toJson(c));
+  return out;
+}
+
+}  // namespace
+
 json Server::adminCreateMatch(const json& args) {
-  const auto id = createMatch(store_->db(), matchSpecFromJson(args));
+  json rest = args;
+  AgentProvisioning provisioning = takeProvisioning(rest, options_.kdf);
+  const auto id = createMatch(store_->db(), matchSpecFromJson(rest), provisioning);
   startMatch(id);
-  return {{"match_id", id}};
+  return {{"match_id", id}, {"new_agents", createdAgents(provisioning)}};
 }
 
 json Server::adminCreateTournament(const json& args) {
   json rest = args;
+  AgentProvisioning provisioning = takeProvisioning(rest, options_.kdf);
   std::string name = "tournament";
   if (rest.contains("name")) {
     if (!rest["name"].is_string()) throw std::invalid_argument("name: a string");
@@ -84,16 +110,14 @@ json Server::adminCreateTournament(const json& args) {
   }
   if (!rest.contains("agents") || !rest["agents"].is_array())
     throw std::invalid_argument("agents: a list of agent names");
-  std::vector<std::string> agents;
-  for (const auto& a : rest["agents"]) {
-    if (!a.is_string()) throw std::invalid_argument("agents: a list of agent names");
-    agents.push_back(a.get<std::string>());
-  }
+  std::vector<AgentRef> agents;
+  for (const auto& a : rest["agents"]) agents.push_back(agentRefFromJson(a));
   rest.erase("agents");
   rest["agents"] = json::array({"_a", "_b"});
-  const auto id = createTournament(store_->db(), name, agents, matchSpecFromJson(rest));
+  const auto id =
+      createTournament(store_->db(), name, agents, matchSpecFromJson(rest), provisioning);
   pickUpScheduled();
-  return {{"tournament_id", id}};
+  return {{"tournament_id", id}, {"new_agents", createdAgents(provisioning)}};
 }
 
 json Server::adminResults(const json& args) {

@@ -66,6 +66,18 @@ class Server::ConnHandler : public protocol::SessionHandler,
         reject(protocol::ErrorResponse{h->id, *e});
         return;
       }
+      if (!h->admin_token.empty()) {
+        // An admin token is never half-accepted: a wrong one fails the hello, so a client
+        // cannot mistake an agent session for an admin one.
+        if (!server_.options_.allow_admin || !server_.isAdminToken(h->admin_token)) {
+          reject(protocol::ErrorResponse{
+              h->id, Error{ErrorCode::kForbidden, server_.options_.allow_admin
+                                                      ? "wrong admin token"
+                                                      : "admin is disabled on this server"}});
+          return;
+        }
+        admin_ = true;
+      }
       hello_ = true;
       send(protocol::HelloResult{
           h->id, std::string(protocol::kProtocolName), protocol::kProtocolVersion, kServerName,
@@ -82,9 +94,12 @@ class Server::ConnHandler : public protocol::SessionHandler,
     } else if (auto* r = std::get_if<protocol::RegisterAgent>(&m)) {
       server_.handleRegister(shared_from_this(), std::move(*r));
     } else if (auto* a = std::get_if<protocol::Admin>(&m)) {
-      if (!server_.options_.allow_admin) {
+      if (!server_.options_.allow_admin || !admin_) {
         reject(protocol::ErrorResponse{
-            id, Error{ErrorCode::kForbidden, "admin commands need an admin session"}});
+            id, Error{ErrorCode::kForbidden,
+                      server_.options_.allow_admin
+                          ? "admin commands need an admin session (hello with the admin token)"
+                          : "admin is disabled on this server (--no-admin)"}});
         return;
       }
       asio::post(*server_.pool_, [self = shared_from_this(), req = std::move(*a)] {
@@ -130,6 +145,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
   std::weak_ptr<protocol::Session> session_;
   std::string remote_;
   bool hello_ = false;                     // strand only
+  bool admin_ = false;                     // said hello with the admin token; strand only
   std::atomic<std::int64_t> agent_id_{0};  // set under mu_
   bool long_poll_ = false;                 // under mu_
 };

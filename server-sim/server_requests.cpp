@@ -18,32 +18,35 @@ namespace ghostball::server {
 void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
   asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req)] {
     try {
-      std::optional<std::int64_t> id;
-      std::optional<std::string> hash;
+      std::optional<AgentLogin> login;
       {
         std::lock_guard<std::mutex> lock(mu_);
-        if (auto login = store_->agentLogin(req.name, req.config)) {
-          id = login->id;
-          hash = login->pwhash;
-        }
+        login = store_->agentLogin(req.name, req.config);
       }
-      if (hash) {
-        if (!verifyPassword(*hash, req.password)) {
-          conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
+      std::optional<std::int64_t> id;
+      std::optional<std::string> hash;
+      if (login) {
+        // Nobody claims an agent: one without a password (scheduled by a build before issue 15)
+        // waits for the operator to give it one.
+        if (!login->pwhash) {
+          conn->reject(req.id, ErrorCode::kBadPassword,
+                       "Bad password: agent " + std::to_string(login->id) +
+                           " has no password yet; the operator sets one with "
+                           "`ghostball-server add-agent --reset`");
           return;
         }
+        id = login->id;
+        hash = login->pwhash;
       } else {
         const std::string h = hashPassword(req.password, options_.kdf);
         std::lock_guard<std::mutex> lock(mu_);
-        if (id)
-          store_->setFirstPassword(*id, h, req.owner);
-        else
-          store_->insertAgentIfNew(req.name, req.config, req.owner, h);
-        // Whoever won a race to set the password, this one must match it.
-        const auto login = store_->agentLogin(req.name, req.config);
-        if (!login) throw std::runtime_error("agent vanished");
-        id = login->id;
-        if (login->pwhash != h) hash = login->pwhash.value_or("");
+        store_->insertAgentIfNew(req.name, req.config, req.owner, h);
+        // Whoever won a race to create the agent (another registration, an operator's
+        // create-match), this one must match its password.
+        const auto created = store_->agentLogin(req.name, req.config);
+        if (!created) throw std::runtime_error("agent vanished");
+        id = created->id;
+        if (created->pwhash != h) hash = created->pwhash.value_or("");
       }
       if (hash && !verifyPassword(*hash, req.password)) {
         conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");

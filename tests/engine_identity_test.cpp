@@ -80,10 +80,13 @@ TEST_CASE(
   server::Server srv(o);
   REQUIRE_FALSE(srv.start().has_value());
   // No clock: the server's wall-clock measurements are then charged to nobody.
-  auto created = srv.admin(
-      "create_match",
-      json{
-          {"agents", {"first", "second"}}, {"games", 2}, {"seed", 11}, {"clock", 0}, {"noise", 1}});
+  auto created =
+      srv.admin("create_match", json{{"agents", {"first", "second"}},
+                                     {"games", 2},
+                                     {"seed", 11},
+                                     {"clock", 0},
+                                     {"noise", 1},
+                                     {"credentials", {{"first", "pw"}, {"second", "pw"}}}});
   REQUIRE(created.ok());
   const auto match_id = created.value()["match_id"].get<std::int64_t>();
 

@@ -15,8 +15,10 @@ namespace {
 
 // A match with its first game recorded and `shots` submissions on the game's first state.
 std::int64_t recordOpening(GameStore& store, int shots) {
+  server::AgentProvisioning provisioning;
+  provisioning.kdf = server::KdfCost::minimal();
   const auto match_id = server::createMatch(
-      store.db(), server::matchSpecFromJson(nlohmann::json{{"agents", {"a", "b"}}}));
+      store.db(), server::matchSpecFromJson(nlohmann::json{{"agents", {"a", "b"}}}), provisioning);
   auto loaded = store.loadMatch(match_id);
   REQUIRE(loaded.has_value());
   const server::NewGame fresh = server::newGame(loaded->setup, 0);

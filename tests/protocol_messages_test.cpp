@@ -71,7 +71,7 @@ std::vector<Message> everyMessage() {
   admin_result.id = 8;
   admin_result.result = {{"match_id", 3}};
   return {
-      Hello{1, "ghostball", 1, "ghostball-agent/0.1.0"},
+      Hello{1, "ghostball", 1, "ghostball-agent/0.1.0", "an-admin-token"},
       RegisterAgent{2, "greedy", "s3cret", "tester", "greedy.cfg"},
       GetShot{3, 5000},
       sampleSubmit(),
@@ -328,7 +328,7 @@ TEST_CASE("protocol codec: unknown fields are bad_request (hello excepted)",
   CHECK(mismatch->code == ErrorCode::kVersionMismatch);
   CHECK_THAT(mismatch->message, Catch::Matchers::Contains("version 2"));
   CHECK_FALSE(helloMismatch(Hello{}).has_value());
-  CHECK(helloMismatch(Hello{1, "fastfiz", 1, ""})->code == ErrorCode::kVersionMismatch);
+  CHECK(helloMismatch(Hello{1, "fastfiz", 1, "", ""})->code == ErrorCode::kVersionMismatch);
 }
 
 TEST_CASE("protocol codec: huge numbers are out_of_range", "[protocol][codec][reject]") {

@@ -233,7 +233,7 @@ TEST_CASE("protocol tcp: hello, register, requests matched by id, long polls", "
   auto c = connectClient(t, server);
 
   Waiter<Result<HelloResult>> hello;
-  c->hello(Hello{0, "ghostball", 1, "test"}, hello.callback());
+  c->hello(Hello{0, "ghostball", 1, "test", ""}, hello.callback());
   auto h = hello.get();
   REQUIRE(h.ok());
   CHECK(h->version == kProtocolVersion);
@@ -311,7 +311,7 @@ TEST_CASE("protocol tcp: version mismatch, server errors and local validation", 
   auto c = connectClient(t, server);
 
   Waiter<Result<HelloResult>> hello;
-  c->hello(Hello{0, "ghostball", 2, ""}, hello.callback());
+  c->hello(Hello{0, "ghostball", 2, "", ""}, hello.callback());
   auto h = hello.get();
   REQUIRE_FALSE(h.ok());
   CHECK(h.error().code == ErrorCode::kVersionMismatch);

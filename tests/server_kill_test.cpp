@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "process_support.h"
@@ -59,8 +60,11 @@ std::string matchStatus(const std::string& db) {
 TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][kill]") {
   const std::string db = tempDb("kill");
   const int games = 12;
+  // New agents: their password (the bots' default) comes with the match, from the environment.
+  ::setenv("GB_TEST_BOT_PW", server::BotOptions{}.password.c_str(), 1);
   REQUIRE(runAdmin({"create-match", "--db", db, "--games", std::to_string(games), "--clock", "60",
-                    "--seed", "5", "k1", "k2"}) == 0);
+                    "--seed", "5", "k1", "k2", "--credential", "k1=GB_TEST_BOT_PW", "--credential",
+                    "k2=GB_TEST_BOT_PW"}) == 0);
   const auto port = freePort();
   pid_t pid = spawnServer(db, port);
   REQUIRE(pid > 0);

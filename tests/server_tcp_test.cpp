@@ -29,6 +29,12 @@ struct TestServer {
     auto e = server.start();
     REQUIRE_FALSE(e.has_value());
   }
+  static void withBotPasswords(json& args) {
+    json creds = json::object();
+    for (const auto& a : args.value("agents", json::array()))
+      if (a.is_string()) creds[a.get<std::string>()] = "pw";
+    args["credentials"] = creds;
+  }
   static server::ServerOptions options(std::string db) {
     server::ServerOptions o;
     o.db_path = std::move(db);
@@ -38,7 +44,9 @@ struct TestServer {
     return o;
   }
   std::uint16_t port() const { return server.port(); }
+  // The agents named in `args` that do not exist yet are created with the bots' password "pw".
   std::int64_t match(json args) {
+    withBotPasswords(args);
     auto r = server.admin("create_match", args);
     REQUIRE(r.ok());
     return r.value()["match_id"].get<std::int64_t>();
@@ -344,8 +352,9 @@ TEST_CASE("server: win off the break mode and a round robin", "[server][tcp]") {
   IoThread io;
   const auto mid =
       ts.match({{"agents", {"breaker", "cons"}}, {"games", 3}, {"mode", "win_off_break"}});
-  auto t = ts.server.admin("create_tournament",
-                           json{{"name", "rr"}, {"agents", {"p", "q", "r"}}, {"games", 1}});
+  json rr{{"name", "rr"}, {"agents", {"p", "q", "r"}}, {"games", 1}};
+  TestServer::withBotPasswords(rr);
+  auto t = ts.server.admin("create_tournament", rr);
   REQUIRE(t.ok());
   std::vector<std::shared_ptr<Bot>> bots;
   bots.push_back(bot(io, ts.port(), "breaker"));

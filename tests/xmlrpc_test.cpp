@@ -326,8 +326,12 @@ TEST_CASE("xmlrpc: ghostball-agent --xmlrpc plays a full match against a JSON ag
   REQUIRE(server.port > 0);
   REQUIRE(server.http_port > 0);
   const int games = 2;
+  // The agents are new: their passwords come with the match (from the environment).
+  ::setenv("GB_TEST_PXR", "pxr", 1);
+  ::setenv("GB_TEST_PJS", "pjs", 1);
   REQUIRE(server.admin({"create-match", "--db", server.db, "--games", std::to_string(games),
-                        "--clock", "120", "--seed", "3", "xr", "js"}) == 0);
+                        "--clock", "120", "--seed", "3", "xr", "js", "--credential",
+                        "xr=GB_TEST_PXR", "--credential", "js=GB_TEST_PJS"}) == 0);
   RecordingProxy proxy(server.http_port);
   const std::string url = "http://127.0.0.1:" + std::to_string(proxy.port()) + "/api.pl";
   const auto d = server.dir;

@@ -59,8 +59,8 @@ const work = mkdtempSync(join(tmpdir(), "ghostball-viewer-"));
 const db = join(work, "games.db");
 const children = [];
 
-function run(cmd, argv) {
-  const r = spawnSync(cmd, argv, { encoding: "utf8", timeout: 120_000 });
+function run(cmd, argv, env = process.env) {
+  const r = spawnSync(cmd, argv, { encoding: "utf8", timeout: 120_000, env });
   if (r.status !== 0) throw new Error(`${cmd} ${argv.join(" ")} failed: ${r.stderr}${r.stdout}`);
   return r.stdout;
 }
@@ -262,7 +262,10 @@ try {
   // A game in progress: schedule a match on the running server's file, let agent 1 play until
   // it is agent 2's turn, open the viewer on it, then start agent 2: the page follows.
   const protoPort = readFileSync(protoPortFile, "utf8").trim();
-  run(args.server, ["create-match", "--db", db, "--games", "1", "--seed", "7", "live-a", "live-b"]);
+  // New agents get their password at creation (from the environment, never argv).
+  run(args.server, ["create-match", "--db", db, "--games", "1", "--seed", "7", "live-a", "live-b",
+    "--credential", "live-a=LIVE_PW", "--credential", "live-b=LIVE_PW"],
+    { ...process.env, LIVE_PW: "pw" });
   const agent = (name) => startProcess(args.agent, ["--port", protoPort, "--name", name,
     "--password", "pw", "--player", "random", "--seed", "3", "--quit-after", "1", "--log-level", "warn"]);
   agent("live-a");
