@@ -11,11 +11,12 @@ target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
 
-# The match engine: a match's game rules as pure functions (no sockets, SQL or threads).
-add_library(ghostball_match_engine match_engine.cpp)
+# The match engine: a match's game rules as pure functions (no sockets, SQL or threads), and the
+# match's secret its draws are keyed by (libsodium's BLAKE2b and CSPRNG).
+add_library(ghostball_match_engine match_engine.cpp match_secret.cpp)
 target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
-  ghostball_protocol_wire PRIVATE ghostball_warnings)
+  ghostball_protocol_wire PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
 # Reading and writing the records file: the SQLite layer and a recorded shot as the viewer and
 # `ghostball render --db` replay it. No server in it.
@@ -25,7 +26,7 @@ target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
 
 add_library(ghostball_server game_store.cpp records.cpp password.cpp server.cpp
-  server_requests.cpp server_admin.cpp)
+  server_requests.cpp server_admin.cpp verify_match.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)

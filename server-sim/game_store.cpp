@@ -6,6 +6,7 @@
 #include "protocol/state_json.h"
 #include "rules/game_codec.h"
 #include "rules/names.h"
+#include "server-sim/match_secret.h"
 #include "server-sim/records.h"
 
 namespace ghostball::server {
@@ -52,10 +53,42 @@ CREATE INDEX IF NOT EXISTS states_game ON states(game_id);
 CREATE INDEX IF NOT EXISTS games_match ON games(match_id);
 )SQL";
 
-// migrations[k] takes a file from version k to version k + 1.
-constexpr const char* kMigrations[kSchemaVersion] = {kSchemaV1};
+void createV1(Db& db) {
+  db.exec(kSchemaV1);
+}
 
-json summaryJson(const physics::ShotSummary& s) {
+// Version 2 (issue 15): the integer `seed`, shown to everyone and mirrored by an attacker, gives
+// way to a 32-byte secret (hex), its published commitment and where the secret came from
+// (seed_origin: secret, pinned, or legacy). A match of a version-1 file never had a secret: it
+// gets one derived from its old seed as a pinned one would be, marked legacy — visibly not
+// secret; its recorded draws came from the old seeding, so verify-match refuses it rather than
+// report a mismatch.
+void v1ToV2(Db& db) {
+  db.exec(
+      "ALTER TABLE matches ADD COLUMN secret TEXT;"
+      "ALTER TABLE matches ADD COLUMN seed_commitment TEXT;"
+      "ALTER TABLE matches ADD COLUMN seed_origin TEXT NOT NULL DEFAULT 'secret';");
+  std::vector<std::pair<std::int64_t, std::int64_t>> seeds;
+  {
+    auto s = db.prepare("SELECT id, seed FROM matches");
+    while (s.step()) seeds.emplace_back(s.integer(0), s.integer(1));
+  }
+  for (const auto& [id, seed] : seeds) {
+    const MatchSecret secret = pinnedSecret(static_cast<std::uint64_t>(seed));
+    db.prepare("UPDATE matches SET secret=?2, seed_commitment=?3, seed_origin='legacy' WHERE id=?1")
+        .args(id, secretHex(secret), commitmentHex(secret))
+        .run();
+  }
+  db.exec("ALTER TABLE matches DROP COLUMN seed");
+}
+
+// kMigrations[k] takes a file from version k to version k + 1.
+using Migration = void (*)(Db&);
+constexpr Migration kMigrations[kSchemaVersion] = {createV1, v1ToV2};
+
+}  // namespace
+
+json shotSummaryJson(const physics::ShotSummary& s) {
   json pocketed = json::array();
   for (int i = 0; i < s.num_pocketed; ++i)
     pocketed.push_back({{"ball", int(s.pocketed[std::size_t(i)].ball)},
@@ -68,6 +101,8 @@ json summaryJson(const physics::ShotSummary& s) {
           {"events", s.num_events},
           {"duration", s.duration}};
 }
+
+namespace {
 
 std::optional<double> executedField(const ShotRecord& r, double physics::ShotParams::*field) {
   return r.executed ? std::optional<double>((*r.executed).*field) : std::nullopt;
@@ -87,7 +122,7 @@ void migrateSchema(Db& db) {
             "; this build reads up to version " + std::to_string(kSchemaVersion));
   for (int v = found; v < kSchemaVersion; ++v) {
     Db::Tx tx(db);
-    db.exec(kMigrations[v]);
+    kMigrations[v](db);
     db.exec("PRAGMA user_version = " + std::to_string(v + 1));
     tx.commit();
   }
@@ -107,7 +142,7 @@ std::vector<std::int64_t> GameStore::matchIds(std::string_view status) {
 
 std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   auto s = db_->prepare(
-      "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, seed, status, "
+      "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, secret, status, "
       "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
       "FROM matches m WHERE id=?1");
   s.args(match_id);
@@ -125,7 +160,9 @@ std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   m.noise[1] = n2 ? n2.value() : physics::Noise::none();
   m.clock = s.real(6);
   m.mode = matchModeFromName(s.text(7)).value_or(MatchMode::kNormal);
-  m.seed = static_cast<std::uint64_t>(s.integer(8));
+  const auto secret = s.isNull(8) ? std::nullopt : secretFromHex(s.text(8));
+  if (!secret) throw std::runtime_error("match " + std::to_string(match_id) + ": no secret");
+  m.secret = *secret;
   out.status = s.text(9);
   out.games_done = static_cast<int>(s.integer(10));
   s.run();
@@ -209,15 +246,15 @@ void GameStore::insertShot(const GameInPlay& g, std::int64_t agent_id, const Sho
          "nphi, nv, cue_x, cue_y, ball, pocket, decision, time_spent_client, time_spent, result, "
          "foul, summary, created_at) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
          "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)")
-      .args(g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
-            shot.params.phi, shot.params.v, executedField(r, &physics::ShotParams::a),
-            executedField(r, &physics::ShotParams::b),
-            executedField(r, &physics::ShotParams::theta),
-            executedField(r, &physics::ShotParams::phi), executedField(r, &physics::ShotParams::v),
-            shot.cue_x, shot.cue_y, int(shot.ball), int(shot.pocket), int(shot.decision),
-            r.time_spent_client, r.time_spent, r.result, r.foul ? 1 : 0,
-            r.summary ? std::optional<std::string>(summaryJson(*r.summary).dump()) : std::nullopt,
-            nowEpoch())
+      .args(
+          g.id, g.state_id, agent_id, shot.params.a, shot.params.b, shot.params.theta,
+          shot.params.phi, shot.params.v, executedField(r, &physics::ShotParams::a),
+          executedField(r, &physics::ShotParams::b), executedField(r, &physics::ShotParams::theta),
+          executedField(r, &physics::ShotParams::phi), executedField(r, &physics::ShotParams::v),
+          shot.cue_x, shot.cue_y, int(shot.ball), int(shot.pocket), int(shot.decision),
+          r.time_spent_client, r.time_spent, r.result, r.foul ? 1 : 0,
+          r.summary ? std::optional<std::string>(shotSummaryJson(*r.summary).dump()) : std::nullopt,
+          nowEpoch())
       .run();
 }
 
@@ -259,10 +296,12 @@ void GameStore::insertAgentIfNew(const std::string& name, const std::string& con
 }
 
 std::optional<json> GameStore::matchStatus(std::int64_t match_id) {
-  auto s = db_->prepare("SELECT status, games FROM matches WHERE id=?1");
+  auto s = db_->prepare(
+      "SELECT status, games, secret, seed_commitment, seed_origin FROM matches WHERE id=?1");
   s.args(match_id);
   if (!s.step()) return std::nullopt;
   json out{{"match_id", match_id}, {"status", s.text(0)}, {"games", s.integer(1)}};
+  putSeedFields(out, s.text(0), s.text(2), s.text(3), s.text(4));
   s.run();
   json games = json::array();
   auto g = db_->prepare(

@@ -20,7 +20,9 @@
 
 namespace ghostball::server {
 
-inline constexpr int kSchemaVersion = 1;
+// 1: issues 4 to 8. 2: a match's integer seed replaced by its secret, commitment and pinned flag
+// (issue 15, match_secret.h).
+inline constexpr int kSchemaVersion = 2;
 
 // Brings `db` to kSchemaVersion: creates the tables in a new file, runs the migrations of an
 // older one. Throws DbError for a file of a newer version.
@@ -37,6 +39,9 @@ struct AgentLogin {
   std::int64_t id = 0;
   std::optional<std::string> pwhash;  // nullopt: created by an admin, no password yet
 };
+
+// The recorded summary of a shot's physics, as insertShot writes it (verify_match.h compares).
+nlohmann::json shotSummaryJson(const physics::ShotSummary& s);
 
 class GameStore {
  public:
@@ -68,7 +73,8 @@ class GameStore {
   void insertAgentIfNew(const std::string& name, const std::string& config,
                         const std::string& owner, const std::string& pwhash);
 
-  // Administration reads: {match_id, status, games, games_done, game_list}, or nullopt.
+  // Administration reads: {match_id, status, games, games_done, game_list, seed_commitment,
+  // seed_pinned, seed (only when finished)}, or nullopt.
   std::optional<nlohmann::json> matchStatus(std::int64_t match_id);
   nlohmann::json listAgents();
 

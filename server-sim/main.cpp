@@ -1,6 +1,6 @@
 // ghostball-server: the reference server (serve) and its administration on the database file
-// (create-match, create-tournament, results, export-game). A running server picks up matches
-// created by the admin subcommands within its poll interval.
+// (create-match, create-tournament, results, export-game, verify-match). A running server picks
+// up matches created by the admin subcommands within its poll interval.
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +16,7 @@
 #include "server-sim/http/http_server.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
+#include "server-sim/verify_match.h"
 #include "server-sim/viewer/viewer_api.h"
 #include "server-sim/xmlrpc/api_pl_route.h"
 #include "server-sim/xmlrpc/server_backend.h"
@@ -33,7 +34,8 @@ struct MatchArgs {
   std::string noise2;
   double clock = 600.0;
   std::string mode = "normal";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 0;
+  CLI::Option* seed_option = nullptr;  // given: the seed is pinned
 };
 
 void addMatchOptions(CLI::App* app, MatchArgs& m) {
@@ -47,12 +49,19 @@ void addMatchOptions(CLI::App* app, MatchArgs& m) {
       ->check(CLI::Range(0.0, 1e6));
   app->add_option("--mode", m.mode, "normal | win_off_break")
       ->check(CLI::IsMember({"normal", "win_off_break"}));
-  app->add_option("--seed", m.seed, "the match's seed (racks and noise)");
+  m.seed_option = app->add_option(
+      "--seed", m.seed,
+      "pin the match's racks and noise to this seed, for tests (recorded as pinned: not "
+      "secret); default: a secret from the OS CSPRNG, revealed when the match ends");
 }
 
 json matchJson(const MatchArgs& m) {
-  json j{{"games", m.games}, {"ruleset", m.ruleset}, {"noise", m.noise},
-         {"clock", m.clock}, {"mode", m.mode},       {"seed", m.seed}};
+  json j{{"games", m.games},
+         {"ruleset", m.ruleset},
+         {"noise", m.noise},
+         {"clock", m.clock},
+         {"mode", m.mode}};
+  if (m.seed_option != nullptr && m.seed_option->count() > 0) j["seed"] = m.seed;
   if (!m.noise2.empty()) j["noise2"] = m.noise2;
   return j;
 }
@@ -146,6 +155,14 @@ int main(int argc, char** argv) {
   eg->add_option("game_id", game_id, "the game")->required();
   eg->add_option("-o,--output", out_file, "write to this file instead of stdout");
 
+  auto* vm = app.add_subcommand(
+      "verify-match",
+      "check a finished match: its revealed secret against the commitment, and every shot "
+      "re-simulated from its records (exit 0: all agree, 1: a difference, 2: cannot verify)");
+  std::int64_t verify_id = 0;
+  vm->add_option("--db", db, "SQLite database file");
+  vm->add_option("match_id", verify_id, "the match")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("ghostball-server");
@@ -198,6 +215,22 @@ int main(int argc, char** argv) {
       if (web) web->stop();
       server.stop();
       return 0;
+    }
+    if (vm->parsed()) {
+      GameStore store(db);
+      const VerifyReport r = verifyMatch(store, verify_id);
+      switch (r.outcome) {
+        case VerifyReport::Outcome::kAgree:
+          std::printf("verified %s\n", r.message.c_str());
+          return 0;
+        case VerifyReport::Outcome::kMismatch:
+          std::printf("MISMATCH after %d games, %d shots, %d states: %s\n", r.games, r.shots,
+                      r.states, r.message.c_str());
+          return 1;
+        case VerifyReport::Outcome::kRefused:
+          std::fprintf(stderr, "ghostball-server: cannot verify: %s\n", r.message.c_str());
+          return 2;
+      }
     }
     Db database(db);
     migrateSchema(database);

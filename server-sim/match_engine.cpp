@@ -1,19 +1,14 @@
 #include "server-sim/match_engine.h"
 
 #include "physics/rng.h"
-#include "physics/seed_mix.h"
 
 namespace ghostball::server {
 namespace {
 
-constexpr std::uint64_t kRackSalt = 0x5241434Bull;   // "RACK"
-constexpr std::uint64_t kNoiseSalt = 0x4E4F4953ull;  // "NOIS"
-constexpr std::uint64_t kRulesSalt = 0x52554C45ull;  // "RULE"
-
-physics::Rng seeded(const MatchSetup& match, std::uint64_t salt, const GameInPlay& game) {
-  return physics::Rng(physics::mixSeed(
-      match.seed ^ salt,
-      {std::uint64_t(game.game_no), std::uint64_t(game.seq), std::uint64_t(game.attempts)}));
+// The draw's generator, keyed by the match's secret (match_secret.h: never physics::mixSeed of
+// a known seed, which anyone holding the records could mirror).
+physics::Rng seeded(const MatchSetup& match, Draw draw, const GameInPlay& game) {
+  return physics::Rng(drawSeed(match.secret, draw, game.game_no, game.seq, game.attempts));
 }
 
 // The answer and the game's fate for a completed rules run (no concession, no rules error).
@@ -66,7 +61,7 @@ NewGame newGame(const MatchSetup& match, int game_no) {
   g.game_no = game_no;
   g.player[0] = agent1_breaks ? match.agent[0] : match.agent[1];
   g.player[1] = agent1_breaks ? match.agent[1] : match.agent[0];
-  physics::Rng rng(physics::mixSeed(match.seed ^ kRackSalt, {std::uint64_t(game_no), 0, 0}));
+  physics::Rng rng(drawSeed(match.secret, Draw::kRack, game_no, 0, 0));
   g.state = rules::rackedState(rules::GameType::kEightBall, rng);
   g.state.time_left = g.state.time_left_opp = match.clock;
   return g;
@@ -91,12 +86,12 @@ SubmitStep submit(const MatchSetup& match, const GameInPlay& game, const rules::
     return step;
   }
   if (rules::isShotRequired(game.state)) {
-    physics::Rng noise_rng = seeded(match, kNoiseSalt, game);
+    physics::Rng noise_rng = seeded(match, Draw::kNoise, game);
     noiseFor(match, game).apply(executed.params, noise_rng);
     rec.executed = executed.params;
   }
   rules::GameState after = game.state;
-  physics::Rng rules_rng = seeded(match, kRulesSalt, game);
+  physics::Rng rules_rng = seeded(match, Draw::kRules, game);
   rules::ExecuteOptions options;
   options.ruleset = match.ruleset;
   const rules::ShotReport report = rules::executeShot(after, executed, sim, rules_rng, options);
@@ -119,11 +114,11 @@ std::optional<GameOver> deadlinePassed(const GameInPlay& game, const PendingCloc
   const double time_left = game.state.time_left;
   const std::int64_t winner = game.opponentOf(game.toMove());
   if (clock.handed_out) {
-    if (time_left != 0.0 && clock.seconds_since_handout > time_left)
+    if (time_left != 0.0 && clock.seconds_since_ready > time_left)
       return GameOver{winner, rules::EndReason::kTime};
     return std::nullopt;
   }
-  if (clock.seconds_pending >= unclaimed_grace_s + std::max(0.0, time_left))
+  if (clock.seconds_since_ready >= unclaimed_grace_s + std::max(0.0, time_left))
     return GameOver{winner, rules::EndReason::kCrashed};
   return std::nullopt;
 }

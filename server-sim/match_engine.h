@@ -6,8 +6,9 @@
 //  * a match is N games between two agents; game k is broken by agent1 when k is even, agent2
 //    when odd (win_off_break: agent1 breaks every game, and a lost turn ends the game with no
 //    winner, the thesis's off-break test against a partner that never shoots);
-//  * noise (the current player's, seeded per match, game, state and attempt) is applied only
-//    when the state requires a shot; intended and executed parameters are both recorded;
+//  * noise (the current player's, seeded by the match's secret keyed over game, state and
+//    attempt: match_secret.h) is applied only when the state requires a shot; intended and
+//    executed parameters are both recorded;
 //  * SR_SHOT_IMPOSSIBLE and SR_BAD_PARAMS keep nothing: the same state stays pending (the next
 //    attempt draws fresh noise); SR_TIMEOUT loses on time; a concession ends the game at once.
 #pragma once
@@ -26,6 +27,7 @@
 #include "rules/game.h"
 #include "rules/game_state.h"
 #include "rules/names.h"
+#include "server-sim/match_secret.h"
 
 namespace ghostball::server {
 
@@ -41,7 +43,7 @@ struct MatchSetup {
   physics::Noise noise[2];  // agent1's, agent2's
   double clock = 0.0;       // s per player per game; 0: no limit
   MatchMode mode = MatchMode::kNormal;
-  std::uint64_t seed = 0;
+  MatchSecret secret{};  // seeds every rack and noise draw (match_secret.h)
 };
 
 // A game being played, as the records hold it: its last state and how many submissions that
@@ -100,17 +102,18 @@ struct SubmitStep {
 };
 
 // The step: `shot` submitted by the player to move on `game`'s pending state, charged
-// `time_spent` seconds. Deterministic in (match.seed, game, attempt); `sim` is scratch space.
+// `time_spent` seconds. Deterministic in (match.secret, game, attempt); `sim` is scratch space.
 SubmitStep submit(const MatchSetup& match, const GameInPlay& game, const rules::GameShot& shot,
                   double time_spent, physics::Simulator& sim);
 
-// Whether a pending state's deadline has passed: the shooter overran its clock since the state
-// was handed out (kTime), or nobody collected it within its clock plus `unclaimed_grace_s`
-// (kCrashed). Seconds are measured by the caller; nullopt: not yet.
+// Whether a pending state's deadline has passed. The clock runs from the moment the state was
+// ready (recorded and announced), as a chess clock does, whoever read it and whenever the
+// shooter asked: the shooter, having collected it, overran its clock (kTime), or nobody collected
+// it within its clock plus `unclaimed_grace_s` (kCrashed, FastFiz's rule, spec §14). Seconds are
+// measured by the caller; nullopt: not yet.
 struct PendingClock {
-  bool handed_out = false;
-  double seconds_since_handout = 0.0;
-  double seconds_pending = 0.0;
+  bool handed_out = false;  // the shooter has collected the state (get_shot or a submission)
+  double seconds_since_ready = 0.0;
 };
 std::optional<GameOver> deadlinePassed(const GameInPlay& game, const PendingClock& clock,
                                        double unclaimed_grace_s);

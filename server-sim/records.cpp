@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "server-sim/match_secret.h"
+
 namespace ghostball::server {
 
 using nlohmann::json;
@@ -91,6 +93,14 @@ MatchSpec matchSpecFromJson(const json& a) {
   return m;
 }
 
+void putSeedFields(json& out, std::string_view status, const std::string& secret_hex,
+                   const std::string& commitment, const std::string& origin) {
+  out["seed_commitment"] = commitment;
+  out["seed_origin"] = origin;
+  out["seed_pinned"] = origin != "secret";
+  if (status == "finished") out["seed"] = secret_hex;
+}
+
 std::optional<std::int64_t> findAgent(Db& db, const std::string& name, const std::string& config) {
   auto s = db.prepare("SELECT id FROM agents WHERE name=?1 AND config=?2");
   s.args(name, config);
@@ -110,13 +120,15 @@ std::int64_t createMatch(Db& db, const MatchSpec& spec) {
   Db::Tx tx(db);
   const auto a1 = findOrCreateAgent(db, spec.agent1);
   const auto a2 = findOrCreateAgent(db, spec.agent2);
+  const MatchSecret secret = spec.seed ? pinnedSecret(*spec.seed) : randomSecret();
   db.prepare(
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
-        "clock, mode, seed, status, created_at) "
-        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'scheduled', ?11)")
+        "clock, mode, status, created_at, secret, seed_commitment, seed_origin) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13)")
       .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
-            matchModeName(spec.mode), static_cast<std::int64_t>(spec.seed), nowEpoch())
+            matchModeName(spec.mode), nowEpoch(), secretHex(secret), commitmentHex(secret),
+            spec.seed ? "pinned" : "secret")
       .run();
   const auto id = db.lastInsertId();
   tx.commit();
@@ -145,7 +157,8 @@ std::int64_t createTournament(Db& db, const std::string& name,
       m.agent1 = agents[i];
       m.agent2 = agents[j];
       m.tournament_id = tid;
-      m.seed = spec.seed + 7919 * ++k;
+      ++k;
+      if (spec.seed) m.seed = *spec.seed + 7919 * k;
       createMatch(db, m);
     }
   }
@@ -172,18 +185,20 @@ json results(Db& db, std::optional<std::int64_t> match_id,
   for (auto mid : ids) {
     auto m = db.prepare(
         "SELECT status, games, agent1, agent2, mode, "
-        "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
-        "FROM matches m WHERE id=?1");
+        "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), "
+        "secret, seed_commitment, seed_origin FROM matches m WHERE id=?1");
     m.args(mid);
     if (!m.step()) continue;
     const auto a1 = m.integer(2), a2 = m.integer(3);
-    out["matches"].push_back({{"match_id", mid},
-                              {"status", m.text(0)},
-                              {"games", m.integer(1)},
-                              {"games_done", m.integer(5)},
-                              {"mode", m.text(4)},
-                              {"agent1", agentName(db, a1)},
-                              {"agent2", agentName(db, a2)}});
+    json match{{"match_id", mid},
+               {"status", m.text(0)},
+               {"games", m.integer(1)},
+               {"games_done", m.integer(5)},
+               {"mode", m.text(4)},
+               {"agent1", agentName(db, a1)},
+               {"agent2", agentName(db, a2)}};
+    putSeedFields(match, m.text(0), m.text(6), m.text(7), m.text(8));
+    out["matches"].push_back(std::move(match));
     rows[a1];
     rows[a2];
     auto g = db.prepare(
@@ -250,8 +265,9 @@ std::string formatResultsTable(const json& res) {
 std::optional<json> exportGame(Db& db, std::int64_t game_id) {
   auto g = db.prepare(
       "SELECT g.match_id, g.game_no, g.player1, g.player2, g.status, g.winner, g.end_reason, "
-      "g.started_at, g.ended_at, m.ruleset, m.noise1, m.noise2, m.clock, m.mode, m.seed, "
-      "m.agent1 FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
+      "g.started_at, g.ended_at, m.ruleset, m.noise1, m.noise2, m.clock, m.mode, m.status, "
+      "m.agent1, m.secret, m.seed_commitment, m.seed_origin "
+      "FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
   g.args(game_id);
   if (!g.step()) return std::nullopt;
   const auto p1 = g.integer(2), p2 = g.integer(3);
@@ -271,9 +287,10 @@ std::optional<json> exportGame(Db& db, std::int64_t game_id) {
            {"noise_player2", p1_is_agent1 ? g.text(11) : g.text(10)},
            {"clock", g.real(12)},
            {"mode", g.text(13)},
-           {"seed", g.integer(14)},
+           {"match_status", g.text(14)},
            {"states", json::array()},
            {"shots", json::array()}};
+  putSeedFields(out, g.text(14), g.text(16), g.text(17), g.text(18));
   auto s = db.prepare(
       "SELECT id, seq, agent_id, state_info, state_json, created_at FROM states "
       "WHERE game_id=?1 ORDER BY seq");

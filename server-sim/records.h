@@ -8,7 +8,8 @@
 //                                                          first register_agent sets it
 //   tournaments(id, name, games_per_match)
 //   matches(id, tournament_id, agent1, agent2, games, game_type, ruleset, noise1, noise2,
-//           clock, mode, seed, status: scheduled|running|finished)
+//           clock, mode, status: scheduled|running|finished, secret (hex; never shown before
+//           the match has finished), seed_commitment, seed_origin: secret|pinned|legacy)
 //   games(id, match_id, game_no, player1 (breaks), player2, status: playing|finished,
 //         winner, end_reason, shots)
 //   states(id = state_id, game_id, seq, agent_id (to move; NULL when terminal), state_info,
@@ -21,6 +22,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,7 +48,9 @@ struct MatchSpec {
   physics::Noise noise2 = physics::Noise::fastfiz();  // agent2's
   double clock = 600.0;                               // s per player per game; 0: no limit
   MatchMode mode = MatchMode::kNormal;
-  std::uint64_t seed = 1;
+  // Set: the operator pins the match's draws for a test (pinnedSecret, recorded as pinned);
+  // unset: a secret from the CSPRNG, as every real match should have (issue 15).
+  std::optional<std::uint64_t> seed;
   std::optional<std::int64_t> tournament_id;
 };
 
@@ -55,18 +59,25 @@ struct MatchSpec {
 // std::invalid_argument with a message on bad input.
 MatchSpec matchSpecFromJson(const nlohmann::json& args);
 
+// A match's seed as anybody may see it (issue 15): seed_commitment, seed_origin and seed_pinned
+// always; the secret itself, as `seed`, only once the match has finished (status "finished").
+void putSeedFields(nlohmann::json& out, std::string_view status, const std::string& secret_hex,
+                   const std::string& commitment, const std::string& origin);
+
 std::int64_t findOrCreateAgent(Db& db, const std::string& name, const std::string& config = "");
 std::optional<std::int64_t> findAgent(Db& db, const std::string& name,
                                       const std::string& config = "");
 // Inserts a scheduled match; returns its id.
 std::int64_t createMatch(Db& db, const MatchSpec& spec);
 // A round robin among `agents` (every pair once); `spec` gives games/noise/clock/... Returns the
-// tournament id; the matches are scheduled.
+// tournament id; the matches are scheduled, each with its own secret (a pinned seed N pins match
+// k to N + 7919·k).
 std::int64_t createTournament(Db& db, const std::string& name,
                               const std::vector<std::string>& agents, MatchSpec spec);
 
 // {"agents":[{agent_id,name,games,wins,off_break_wins,shots,fouls,mean_think_s}...],
-//  "matches":[{match_id,status,games,games_done,agent1,agent2}...]} for a match, a tournament
+//  "matches":[{match_id,status,games,games_done,agent1,agent2, seed fields}...]} for a match, a
+//  tournament
 // or (both empty) everything.
 nlohmann::json results(Db& db, std::optional<std::int64_t> match_id,
                        std::optional<std::int64_t> tournament_id);

@@ -12,7 +12,6 @@
 #include <boost/asio/post.hpp>
 
 #include "physics/rng.h"
-#include "physics/seed_mix.h"
 #include "physics/simulator.h"
 #include "protocol/state_json.h"
 #include "rules/game.h"
@@ -190,8 +189,7 @@ void Server::startMatch(std::int64_t match_id) {
   bool resumed = false;
   for (GameInPlay& play : store_->gamesInPlay(match_id)) {
     auto rt = std::make_unique<LiveGame>();
-    static_cast<GameInPlay&>(*rt) = std::move(play);
-    rt->pending_since = Clock::now();
+    static_cast<GameInPlay&>(*rt) = std::move(play);  // ready, clock running, at announce()
     spdlog::info("game {} resumed at state {} (clocks {} / {})", rt->id, rt->state_id,
                  rt->state.time_left, rt->state.time_left_opp);
     resumed = true;
@@ -229,8 +227,8 @@ void Server::startGame(LiveMatch& m) {
 
 void Server::recordState(LiveGame& g) {
   g.state_id = store_->insertState(g);
+  g.ready = false;  // until announce(), after the commit
   g.handed_out = false;
-  g.pending_since = Clock::now();
   g.attempts = 0;
 }
 
@@ -267,19 +265,30 @@ void Server::sendEndedNotices() {
   ended_unsent_.clear();
 }
 
+void Server::markReady(LiveGame& g) {
+  if (g.ready) return;
+  g.ready = true;
+  g.ready_at = Clock::now();
+}
+
+// Collecting starts nothing (the clock runs from readiness); it only turns the pending deadline
+// from "crashed, never collected" into "lost on time".
+void Server::collect(LiveGame& g) {
+  markReady(g);  // normally done by announce(); never a clock from the epoch
+  if (g.handed_out) return;
+  g.handed_out = true;
+  armTimer(g);
+}
+
 protocol::PendingShot Server::handOut(LiveGame& g) {
-  if (!g.handed_out) {
-    g.handed_out = true;
-    g.handed_at = Clock::now();
-    armTimer(g);
-  }
+  collect(g);
   protocol::PendingShot p;
   p.game_id = g.id;
   p.state_id = g.state_id;
   p.state_info = rules::formatGameState(g.state);
   p.noise_info = physics::formatNoise(noiseFor(matches_.at(g.match_id), g));
   p.state = g.state;
-  const double elapsed = secondsSince(g.handed_at);
+  const double elapsed = secondsSince(g.ready_at);
   p.clocks.time_left = g.state.time_left != 0.0 ? g.state.time_left - elapsed : 0.0;
   p.clocks.time_left_opp = g.state.time_left_opp;
   return p;
@@ -289,15 +298,16 @@ Server::LiveGame* Server::pendingFor(std::int64_t agent_id) {
   LiveGame* best = nullptr;
   for (auto& [id, g] : games_) {
     if (g->in_flight || g->toMove() != agent_id || rules::isTerminal(g->state)) continue;
-    // A state already handed out first (its clock runs), then the oldest.
+    // A state already handed out first (the agent is on it), then the oldest.
     if (best == nullptr || (g->handed_out && !best->handed_out) ||
-        (g->handed_out == best->handed_out && g->pending_since < best->pending_since))
+        (g->handed_out == best->handed_out && g->ready_at < best->ready_at))
       best = g.get();
   }
   return best;
 }
 
 void Server::announce(LiveGame& g) {
+  markReady(g);
   armTimer(g);
   auto& a = agents_[g.toMove()];
   while (!a.waiters.empty()) {
@@ -322,10 +332,10 @@ void Server::armTimer(LiveGame& g) {
       g.timer->cancel();
       return;
     }
-    at = g.handed_at + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(std::max(0.0, clock) + 0.02));
+    at = g.ready_at + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(std::max(0.0, clock) + 0.02));
   } else {
-    at = g.pending_since +
+    at = g.ready_at +
          std::chrono::duration_cast<Clock::duration>(
              std::chrono::duration<double>(std::max(0.0, clock))) +
          options_.unclaimed_grace;
@@ -343,8 +353,7 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
   if (it == games_.end()) return;
   LiveGame& g = *it->second;
   if (g.state_id != state_id || g.in_flight) return;  // moved on, or the submission decides
-  const PendingClock clock{g.handed_out, g.handed_out ? secondsSince(g.handed_at) : 0.0,
-                           secondsSince(g.pending_since)};
+  const PendingClock clock{g.handed_out, secondsSince(g.ready_at)};
   const auto over =
       deadlinePassed(g, clock, std::chrono::duration<double>(options_.unclaimed_grace).count());
   if (!over) {

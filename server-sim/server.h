@@ -6,11 +6,16 @@
 // The game rules of a match (who breaks, noise, what a submission does, when a deadline has
 // passed) are the match engine's (match_engine.h); the server adds what needs a clock or a
 // socket:
-//  * every pending state has a global state id; get_shot hands it out and stamps the time; the
-//    clock runs from that moment, and submit_shot charges the server's measurement (the
-//    client's time_spent is recorded only);
-//  * a deadline timer per pending state: loss on time, or crashed for a state nobody collects
-//    within its clock + unclaimed_grace;
+//  * every pending state has a global state id; the shooter's clock starts when the state is
+//    ready — recorded, committed and announced (a chess clock) — not when the shooter asks for
+//    it: the state can be read elsewhere (export_game, the viewer's HTTP API) and recomputed from
+//    the previous one and the recorded executed shot, so withholding it until get_shot would be
+//    theatre, and timing from get_shot let an agent think for free (issue 15). submit_shot
+//    charges the server's measurement from readiness (the client's time_spent is recorded only);
+//    a game resumed after a restart is ready, and its clock starts, at the resumption;
+//  * a deadline timer per pending state, from readiness: loss on time once the shooter has
+//    collected the state, or crashed for a state nobody collects within its clock +
+//    unclaimed_grace (FastFiz's rule, spec §14; also the only deadline of a clock of 0);
 //  * every transition is one SQLite transaction, so after kill -9 a restart on the same file
 //    resumes every unfinished game from its last recorded state with the recorded clocks.
 #pragma once
@@ -121,12 +126,13 @@ class Server {
   struct LiveMatch : MatchSetup {
     int games_done = 0;
   };
-  // A game in play with its timing: when its pending state was recorded and handed out.
+  // A game in play with its timing: when its pending state became ready (its clock runs from
+  // then) and whether the shooter has collected it.
   struct LiveGame : GameInPlay {
-    bool handed_out = false;
-    Clock::time_point handed_at{};
-    Clock::time_point pending_since{};
-    bool in_flight = false;  // a submission is being simulated
+    bool ready = false;  // announced; ready_at is set
+    Clock::time_point ready_at{};
+    bool handed_out = false;  // collected by the shooter (get_shot, or a submission)
+    bool in_flight = false;   // a submission is being simulated
     std::unique_ptr<asio::steady_timer> timer;
   };
 
@@ -137,7 +143,9 @@ class Server {
   void startGame(LiveMatch& m);                     // within a transaction
   void recordState(LiveGame& g);                    // within a transaction
   void endGame(LiveGame& g, const GameOver& over);  // within a transaction
-  void announce(LiveGame& g);  // after commit: long polls, your_turn, the deadline timer
+  void announce(LiveGame& g);   // after commit: ready now; long polls, your_turn, the timer
+  void markReady(LiveGame& g);  // the clock starts (once per state)
+  void collect(LiveGame& g);    // the shooter has the state: its deadline may change
   void armTimer(LiveGame& g);
   void onDeadline(std::int64_t game_id, std::int64_t state_id);
   protocol::PendingShot handOut(LiveGame& g);

@@ -154,8 +154,10 @@ void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
       conn->reject(req.id, ErrorCode::kBusy, "a submission for this state is being played");
       return;
     }
-    if (!g.handed_out) handOut(g);  // submitted without asking: the clock starts now
-    time_spent = secondsSince(g.handed_at);
+    // Submitted without asking is collecting too; the clock has run since the state was ready,
+    // however the agent learnt it (issue 15: it could read it elsewhere, or recompute it).
+    collect(g);
+    time_spent = secondsSince(g.ready_at);
     g.in_flight = true;
   }
   asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req), agent, time_spent] {
@@ -228,7 +230,7 @@ void Server::recordShot(const LiveGame& g, std::int64_t agent_id, const ShotReco
 // A game just ended: the match's next game (if any) is pending now.
 void Server::announceNextGame(std::int64_t match_id) {
   for (auto& [id, game] : games_)
-    if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
+    if (game->match_id == match_id && game->seq == 0 && !game->ready) announce(*game);
 }
 
 }  // namespace ghostball::server

@@ -299,7 +299,15 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
     CHECK(finished(text));
     const auto it = finished_before.find(id);
     if (it != finished_before.end()) {
-      CHECK(text == it->second);  // no finished game lost or changed
+      // No finished game lost or changed. Its export also shows the match's status and, once the
+      // match has finished, the match's revealed secret (issue 15): those belong to the match.
+      const auto gameOnly = [](const std::string& t) {
+        json j = json::parse(t);
+        j.erase("match_status");
+        j.erase("seed");
+        return j;
+      };
+      CHECK(gameOnly(text) == gameOnly(it->second));
     } else {
       const json g = json::parse(text);
       for (const json& s : g["shots"]) ++shots_after_kill[s["agent_id"].get<std::int64_t>()];

@@ -24,7 +24,7 @@ MatchSetup match(server::MatchMode mode = server::MatchMode::kNormal, double clo
   m.noise[0] = m.noise[1] = physics::Noise::fastfiz(1.0);
   m.clock = clock;
   m.mode = mode;
-  m.seed = 5;
+  m.secret = server::pinnedSecret(5);
   return m;
 }
 
@@ -191,13 +191,13 @@ TEST_CASE("match engine: a game resumed from its records steps as the original",
 TEST_CASE("match engine: deadlines: on time, lost on time, never collected", "[engine]") {
   const MatchSetup m = match(server::MatchMode::kNormal, 30.0);
   const GameInPlay g = firstGame(m);
-  CHECK_FALSE(server::deadlinePassed(g, {true, 29.0, 29.0}, 3600.0).has_value());
-  const auto late = server::deadlinePassed(g, {true, 30.5, 30.5}, 3600.0);
+  CHECK_FALSE(server::deadlinePassed(g, {true, 29.0}, 3600.0).has_value());
+  const auto late = server::deadlinePassed(g, {true, 30.5}, 3600.0);
   REQUIRE(late.has_value());
   CHECK(late->reason == rules::EndReason::kTime);
   CHECK(late->winner == g.player[1]);
-  CHECK_FALSE(server::deadlinePassed(g, {false, 0.0, 3000.0}, 3600.0).has_value());
-  const auto crashed = server::deadlinePassed(g, {false, 0.0, 3631.0}, 3600.0);
+  CHECK_FALSE(server::deadlinePassed(g, {false, 3000.0}, 3600.0).has_value());
+  const auto crashed = server::deadlinePassed(g, {false, 3631.0}, 3600.0);
   REQUIRE(crashed.has_value());
   CHECK(crashed->reason == rules::EndReason::kCrashed);
 }

@@ -61,7 +61,8 @@ class Api {
     json out{{"matches", json::array()}};
     auto m = db.prepare(
         "SELECT m.id, a1.name, a2.name, m.games, m.status, m.ruleset, m.clock, m.noise1, "
-        "m.noise2, m.tournament_id FROM matches m JOIN agents a1 ON a1.id=m.agent1 "
+        "m.noise2, m.tournament_id, m.secret, m.seed_commitment, m.seed_origin "
+        "FROM matches m JOIN agents a1 ON a1.id=m.agent1 "
         "JOIN agents a2 ON a2.id=m.agent2 ORDER BY m.id");
     while (m.step()) {
       json match{{"match_id", m.integer(0)},
@@ -75,6 +76,7 @@ class Api {
                  {"noise2", m.text(8)},
                  {"tournament_id", m.isNull(9) ? json(nullptr) : json(m.integer(9))},
                  {"game_list", json::array()}};
+      putSeedFields(match, m.text(4), m.text(10), m.text(11), m.text(12));
       out["matches"].push_back(std::move(match));
     }
     auto g = db.prepare(
@@ -102,7 +104,8 @@ class Api {
     Db& db = open();
     auto g = db.prepare(
         "SELECT g.match_id, g.game_no, g.status, g.winner, g.end_reason, g.player1, g.player2, "
-        "p1.name, p2.name, m.ruleset, m.clock, m.mode, m.agent1, m.noise1, m.noise2 "
+        "p1.name, p2.name, m.ruleset, m.clock, m.mode, m.agent1, m.noise1, m.noise2, m.status, "
+        "m.secret, m.seed_commitment, m.seed_origin "
         "FROM games g JOIN matches m ON m.id=g.match_id JOIN agents p1 ON p1.id=g.player1 "
         "JOIN agents p2 ON p2.id=g.player2 WHERE g.id=?1");
     g.args(id);
@@ -123,8 +126,10 @@ class Api {
              {"ruleset", g.text(9)},
              {"clock", g.real(10)},
              {"mode", g.text(11)},
+             {"match_status", g.text(15)},
              {"states", json::array()},
              {"shots", json::array()}};
+    putSeedFields(out, g.text(15), g.text(16), g.text(17), g.text(18));
     auto s = db.prepare(
         "SELECT id, seq, agent_id, state_json, time_left, time_left_opp, created_at FROM states "
         "WHERE game_id=?1 ORDER BY seq");
