@@ -111,8 +111,9 @@ function compareWithState(drawn, state, tol, skipIds = new Set()) {
 
 let browser;
 try {
-  // A recorded game: random vs random, seed 1, is a 151-shot game (deterministic).
-  run(args.cli, ["match", "--games", "1", "--p1", "random", "--p2", "random", "--seed", "1",
+  // A recorded game: random vs random, seed 3, is a 146-shot game (deterministic: the seed pins
+  // the match secret, so racks and noise are the same every run).
+  run(args.cli, ["match", "--games", "1", "--p1", "random", "--p2", "random", "--seed", "3",
     "--db", db, "--server-bin", args.server, "--agent-bin", args.agent]);
 
   const portFile = join(work, "http.port");
