@@ -18,8 +18,7 @@ x-agent: &agent
   # A failed agent (e.g. the server gone for good) is started again; killing the server makes
   # neither exit: both agents retry until it is back.
   restart: on-failure
-  # After `match` has scheduled the match: an agent registering while create-match adds the
-  # same agents is refused as "Bad password" (a race in the server, see docker/README.md).
+  # After `match` has scheduled the match and created alice and bob with their passwords.
   depends_on:
     server:
       condition: service_healthy
@@ -49,7 +48,9 @@ services:
       timeout: 2s
       retries: 15
 
-  # Schedules the match in the database the server watches, then exits.
+  # Schedules the match in the database the server watches, then exits. alice and bob do not
+  # exist yet: create-match creates them with the passwords the agents log in with, taken from
+  # the environment (an agent is never claimable by whoever registers first).
   match:
     image: ghostball-server:latest
     network_mode: host
@@ -59,7 +60,11 @@ services:
       server:
         condition: service_healthy
     command: ["create-match", "--db", "/data/ghostball.db", "--games", "${GHOSTBALL_GAMES:-4}",
-              "--clock", "${GHOSTBALL_CLOCK:-600}", "alice", "bob"]
+              "--clock", "${GHOSTBALL_CLOCK:-600}", "alice", "bob",
+              "--credential", "alice=ALICE_PASSWORD", "--credential", "bob=BOB_PASSWORD"]
+    environment:
+      ALICE_PASSWORD: "${ALICE_PASSWORD:-alice-secret}"
+      BOB_PASSWORD: "${BOB_PASSWORD:-bob-secret}"
     restart: "no"
 
   # alice plays the jpool planner with the parameter file the image carries (the built-in

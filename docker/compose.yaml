@@ -11,8 +11,7 @@ x-agent: &agent
     target: agent
   image: ghostball-agent:latest
   restart: on-failure
-  # After `match` has scheduled the match: an agent registering while create-match adds the
-  # same agents is refused as "Bad password" (a race in the server, see docker/README.md).
+  # After `match` has scheduled the match and created alice and bob with their passwords.
   depends_on:
     server:
       condition: service_healthy
@@ -39,7 +38,9 @@ services:
       timeout: 2s
       retries: 15
 
-  # Schedules the match in the database the server watches, then exits.
+  # Schedules the match in the database the server watches, then exits. alice and bob do not
+  # exist yet: create-match creates them with the passwords the agents log in with, taken from
+  # the environment (an agent is never claimable by whoever registers first).
   match:
     image: ghostball-server:latest
     volumes:
@@ -48,7 +49,11 @@ services:
       server:
         condition: service_healthy
     command: ["create-match", "--db", "/data/ghostball.db", "--games", "${GHOSTBALL_GAMES:-4}",
-              "--clock", "600", "alice", "bob"]
+              "--clock", "600", "alice", "bob",
+              "--credential", "alice=ALICE_PASSWORD", "--credential", "bob=BOB_PASSWORD"]
+    environment:
+      ALICE_PASSWORD: "${ALICE_PASSWORD:-alice-secret}"
+      BOB_PASSWORD: "${BOB_PASSWORD:-bob-secret}"
     restart: "no"
 
   # alice plays the jpool planner with the parameter file the image carries (the built-in

@@ -474,3 +474,22 @@ TEST_CASE("xmlrpc: api.pl answers Expect: 100-continue before the body", "[xmlrp
   got.resize(ec ? 0 : n);
   CHECK(got.rfind("HTTP/1.1 100 Continue\r\n", 0) == 0);
 }
+
+// Issue 15: agents an operator scheduled before they registered used to be claimable by the
+// first caller with any password, here through get_shot(id, anything) with sequential ids, also
+// on a server with --no-admin. Now they are created with a password the operator was shown.
+TEST_CASE("xmlrpc: scheduled agents cannot be claimed through get_shot(id, anything)",
+          "[xmlrpc][hostile]") {
+  ServerProcess server("hijack");
+  REQUIRE(server.http_port > 0);
+  REQUIRE(server.admin({"create-match", "--db", server.db, "--games", "1", "hj1", "hj2"}) == 0);
+  HttpClient c(server.http_port);
+  for (int id : {1, 2}) {
+    INFO("agent " << id);
+    const auto r = c.post(call("get_shot", i4(id) + str("anything")));
+    CHECK(compact(r.body()) == value("<string>Bad password</string>"));
+  }
+  // Nor by registering under the scheduled name first.
+  const auto r = c.post(call("register_agent", str("hj1") + str("") + str("first") + str("")));
+  CHECK(compact(r.body()) == value("<string>Bad password</string>"));
+}
