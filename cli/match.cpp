@@ -29,6 +29,7 @@
 
 #include "protocol/admin_token.h"
 #include "protocol/client_connection.h"
+#include "protocol/display_text.h"
 #include "protocol/messages.h"
 #include "rules/names.h"
 
@@ -223,12 +224,13 @@ void printResults(const json& res) {
   std::printf("\n%-20s %6s %6s %9s %7s %6s %11s\n", "agent", "games", "wins", "off-break", "shots",
               "fouls", "think/shot");
   for (const json& a : res.value("agents", json::array())) {
-    std::printf(
-        "%-20s %6lld %6lld %9lld %7lld %6lld %9.3f s\n", a.value("name", std::string("?")).c_str(),
-        static_cast<long long>(a.value("games", 0)), static_cast<long long>(a.value("wins", 0)),
-        static_cast<long long>(a.value("off_break_wins", 0)),
-        static_cast<long long>(a.value("shots", 0)), static_cast<long long>(a.value("fouls", 0)),
-        a.value("mean_think_s", 0.0));
+    std::printf("%-20s %6lld %6lld %9lld %7lld %6lld %9.3f s\n",
+                protocol::escapeForDisplay(a.value("name", std::string("?"))).c_str(),
+                static_cast<long long>(a.value("games", 0)),
+                static_cast<long long>(a.value("wins", 0)),
+                static_cast<long long>(a.value("off_break_wins", 0)),
+                static_cast<long long>(a.value("shots", 0)),
+                static_cast<long long>(a.value("fouls", 0)), a.value("mean_think_s", 0.0));
   }
 }
 

@@ -123,7 +123,7 @@ TEST_CASE("admin: with admin disabled even the right token is refused",
   CHECK(a.error().code == ErrorCode::kForbidden);
 }
 
-TEST_CASE("admin token file: serve creates it 0600 and keeps it; one others can read is refused",
+TEST_CASE("admin token file: serve creates it 0600, keeps it, and refuses one others can read",
           "[server][hostile][admin]") {
   const std::string db = tempDb("token-file");
   const std::string token_file = protocol::adminTokenPath(db);
@@ -269,7 +269,7 @@ TEST_CASE("names: controls, escape sequences, bidi overrides and long names are 
   CHECK(protocol::escapeForDisplay("Jürgen") == "Jürgen");
 }
 
-TEST_CASE("names: every path refuses a bad name; printing escapes one from an old file",
+TEST_CASE("names: every path refuses a bad name, and printing escapes one from an old file",
           "[server][hostile][names]") {
   const std::string db = tempDb("names");
   Started s(serverOptions(db));
