@@ -28,3 +28,10 @@ target_link_libraries(protocol_bench PRIVATE ghostball_protocol ghostball_rules 
 # The reference server under load: 64 concurrent random-vs-random games, and the round trip.
 add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE ghostball_bot ghostball_warnings)
+
+# The bar of issue 15: a legitimate 5-game match alone and under each flood (bad registers,
+# XML-RPC wrong passwords, idle sockets, slowloris, a big tournament, non-reading pipeliners).
+add_executable(flood_bench flood_bench.cpp)
+target_include_directories(flood_bench PRIVATE ${GHOSTBALL_ROOT}/tests)
+target_link_libraries(flood_bench PRIVATE ghostball_server ghostball_http ghostball_xmlrpc_server
+  ghostball_bot ghostball_warnings)

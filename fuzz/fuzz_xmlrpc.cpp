@@ -27,13 +27,14 @@ namespace {
 class StubBackend : public AgentBackend {
  public:
   protocol::Result<protocol::RegisterAgentResult> registerAgent(
-      const protocol::RegisterAgent& r) override {
+      const protocol::RegisterAgent& r, const std::string&) override {
     if (r.password == "bad")
       return protocol::Error{protocol::ErrorCode::kBadPassword, "Bad password"};
     return protocol::RegisterAgentResult{0, static_cast<std::int64_t>(r.name.size())};
   }
   protocol::Result<protocol::GetShotResult> getShot(std::int64_t agent_id,
-                                                    const std::string& password) override {
+                                                    const std::string& password,
+                                                    const std::string&) override {
     if (password == "bad")
       return protocol::Error{protocol::ErrorCode::kBadPassword, "Bad password"};
     if (agent_id % 2 == 0) return protocol::GetShotResult{0, std::nullopt};
@@ -46,7 +47,8 @@ class StubBackend : public AgentBackend {
     return protocol::GetShotResult{0, p};
   }
   protocol::Result<protocol::SubmitShotResult> submitShot(std::int64_t agent_id, const std::string&,
-                                                          const protocol::SubmitShot& r) override {
+                                                          const protocol::SubmitShot& r,
+                                                          const std::string&) override {
     switch (agent_id % 4) {
       case 0:
         return protocol::Error{protocol::ErrorCode::kNoSuchShot, "No such shot!"};

@@ -24,6 +24,7 @@ add_library(ghostball_protocol
   session.cpp
   listener.cpp
   client_connection.cpp
+  connection_limits.cpp
 )
 target_link_libraries(ghostball_protocol PUBLIC ghostball_protocol_wire Boost::headers
   Threads::Threads PRIVATE ghostball_warnings)

@@ -6,16 +6,20 @@ namespace ghostball::protocol {
 
 namespace {
 
-// Refuses a connection: the error line, then the graceful close.
-class RefusingHandler : public SessionHandler {
- public:
-  void onOpen(Session& s) override {
-    s.closeWithError(Error{ErrorCode::kOverloaded, "the server refuses new connections"});
-  }
-  void onMessage(Session&, nlohmann::json) override {}
-  void onBadLine(Session&, const Error&) override {}
-  void onClose(Session&, const CloseReason&) override {}
-};
+// Refuses a connection without a Session: one attempt to write the error line, then close at
+// once. A refusal must cost no more than the accept did; a Session would keep the descriptor
+// for its linger, and a flood of refused connections would hold the descriptors the server
+// needs for the ones it accepts.
+void refuse(tcp::socket& socket) {
+  boost::system::error_code ec;
+  socket.non_blocking(true, ec);
+  const std::string line =
+      errorLine(std::nullopt, Error{ErrorCode::kOverloaded, "the server refuses new connections"}) +
+      "\n";
+  socket.write_some(asio::buffer(line), ec);
+  socket.shutdown(tcp::socket::shutdown_both, ec);
+  socket.close(ec);
+}
 
 }  // namespace
 
@@ -80,8 +84,11 @@ void Listener::doAccept() {
         boost::system::error_code rec;
         const auto remote = socket.remote_endpoint(rec);
         std::shared_ptr<SessionHandler> handler = self->factory_ ? self->factory_(remote) : nullptr;
-        if (!handler) handler = std::make_shared<RefusingHandler>();
-        Session::create(std::move(socket), std::move(handler), self->options_)->start();
+        if (!handler) {
+          refuse(socket);
+        } else {
+          Session::create(std::move(socket), std::move(handler), self->options_)->start();
+        }
         self->doAccept();
       });
 }

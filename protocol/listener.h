@@ -21,7 +21,8 @@ class Listener : public std::enable_shared_from_this<Listener> {
  public:
   // Called on the listener's strand for each accepted socket, before its Session starts (keep it
   // short; the handler meets its Session in onOpen). Return nullptr to refuse the connection:
-  // the peer then gets an "overloaded" error line and the connection closes.
+  // the peer then gets an "overloaded" error line (if its socket takes it at once) and the
+  // connection closes without lingering.
   using HandlerFactory =
       std::function<std::shared_ptr<SessionHandler>(const tcp::endpoint& remote)>;
 

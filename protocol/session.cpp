@@ -142,13 +142,32 @@ void Session::onRead(const boost::system::error_code& ec, std::size_t n) {
   }
   decoder_.feed(std::string_view(read_buf_.data(), n));
   processLines();
+  if (state_ == State::kOpen && backpressured()) {
+    read_paused_ = true;  // onWrite resumes
+    return;
+  }
+  if (state_ != State::kClosed) doRead();
+}
+
+bool Session::backpressured() const {
+  return options_.pause_reading_above > 0 && queued_bytes_ > options_.pause_reading_above;
+}
+
+void Session::resumeReading() {
+  if (!read_paused_ || state_ != State::kOpen || backpressured()) return;
+  read_paused_ = false;
+  processLines();  // the lines already received first
+  if (state_ == State::kOpen && backpressured()) {
+    read_paused_ = true;
+    return;
+  }
   if (state_ != State::kClosed) doRead();
 }
 
 void Session::processLines() {
   std::string_view line;
   Error error;
-  while (state_ == State::kOpen) {
+  while (state_ == State::kOpen && !backpressured()) {
     const auto status = decoder_.next(line, error);
     if (status == LineDecoder::Status::kNeedMore) break;
     if (status == LineDecoder::Status::kError && error.code == ErrorCode::kLineTooLong) {
@@ -256,9 +275,11 @@ void Session::onWrite(const boost::system::error_code& ec) {
   buffers_.clear();
   if (!queue_.empty()) {
     startWrite();
+  } else if (state_ == State::kClosing) {
+    finishFlush();
     return;
   }
-  if (state_ == State::kClosing) finishFlush();
+  resumeReading();
 }
 
 void Session::onWriteTimer(const boost::system::error_code& ec) {

@@ -24,7 +24,11 @@
 //  * write: each batch handed to the socket must be fully written within write_timeout, else
 //    the session closes at once (cause kWriteTimeout): the peer is not reading.
 //  * the write queue is capped (max_write_queue_bytes, cause kWriteQueueFull), so a peer that
-//    never reads cannot make the process grow without bound.
+//    never reads cannot make the process grow without bound;
+//  * backpressure: while more than pause_reading_above bytes wait to be written, the session
+//    neither reads nor hands on received lines; it resumes when the queue drains below. A peer
+//    that pipelines requests without reading the answers thus stops being served instead of
+//    filling memory (and is cut by the write deadline or the queue cap).
 //
 // Closing: close() is graceful — queued lines are flushed (under the write deadline), the send
 // side is shut down (FIN), then input is drained for up to `linger` so the peer reads the last
@@ -60,6 +64,7 @@ struct SessionOptions {
   std::chrono::milliseconds read_timeout{60'000};     // per complete line; see above
   std::chrono::milliseconds write_timeout{10'000};    // per write batch
   std::size_t max_write_queue_bytes = 32u << 20;      // queued + in flight
+  std::size_t pause_reading_above = 0;                // bytes queued; 0: never pause
   std::size_t read_chunk_bytes = 16u << 10;           // one async_read_some
   int max_bad_lines = 16;  // consecutive bad_json/bad_encoding lines before closing
   std::chrono::milliseconds linger{1'000};  // input drain after a graceful close
@@ -159,6 +164,8 @@ class Session : public std::enable_shared_from_this<Session> {
   void doRead();
   void onRead(const boost::system::error_code& ec, std::size_t n);
   void processLines();
+  bool backpressured() const;
+  void resumeReading();
   void badLine(const Error& error);
   void closeWithErrorNow(const Error& error, CloseCause cause);
   void enqueue(std::string framed);
@@ -185,6 +192,7 @@ class Session : public std::enable_shared_from_this<Session> {
   int bad_lines_in_a_row_ = 0;
   std::size_t drained_bytes_ = 0;
   bool peer_eof_ = false;
+  bool read_paused_ = false;  // backpressure: no read is outstanding
 
   std::chrono::milliseconds read_timeout_;
   std::chrono::steady_clock::time_point last_line_;  // the read deadline is last_line_ + timeout

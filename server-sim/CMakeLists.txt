@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 add_library(ghostball_http http/http_server.cpp)
 target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
+  PRIVATE ghostball_protocol nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
 
 # The match engine: a match's game rules as pure functions (no sockets, SQL or threads).
 add_library(ghostball_match_engine match_engine.cpp)
@@ -24,7 +24,8 @@ target_include_directories(ghostball_records PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE3
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
 
-add_library(ghostball_server game_store.cpp records.cpp password.cpp server.cpp
+add_library(ghostball_server game_store.cpp records.cpp password.cpp login_guard.cpp
+  work_queue.cpp server.cpp
   server_requests.cpp server_admin.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol

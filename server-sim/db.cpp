@@ -1,5 +1,11 @@
 #include "server-sim/db.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
 namespace ghostball::server {
 
 Stmt::~Stmt() {
@@ -96,6 +102,39 @@ Stmt Db::prepare(std::string_view sql) {
 
 std::int64_t Db::lastInsertId() const {
   return sqlite3_last_insert_rowid(db_);
+}
+
+void Db::checkWritable(const std::string& path) {
+  if (path.empty() || path == ":memory:") return;
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  std::error_code ec;
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  // WAL mode creates the -wal and -shm files next to the database: the directory must take them.
+  for (const fs::path& f : {p, dir}) {
+    if (f == p && !fs::exists(p, ec)) continue;
+    if (::access(f.c_str(), W_OK) != 0)
+      throw DbError("database " + path + " is not writable: " + f.string() + ": " +
+                    std::strerror(errno));
+  }
+}
+
+void Db::probeWrite() {
+  if (sqlite3_db_readonly(db_, "main") == 1)
+    throw DbError(std::string("database ") + sqlite3_db_filename(db_, "main") + " is read-only");
+  std::int64_t version = 0;
+  {
+    auto s = prepare("PRAGMA user_version");
+    if (s.step()) version = s.integer(0);
+  }
+  try {
+    Tx tx(*this);
+    exec("PRAGMA user_version=" + std::to_string(version));
+    tx.commit();
+  } catch (const DbError& e) {
+    throw DbError(std::string("database ") + sqlite3_db_filename(db_, "main") +
+                  " is not writable: " + e.what());
+  }
 }
 
 void Db::fail(std::string_view what) const {

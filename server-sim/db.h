@@ -79,6 +79,14 @@ class Db {
   Stmt prepare(std::string_view sql);
   std::int64_t lastInsertId() const;
   [[noreturn]] void fail(std::string_view what) const;
+  // A write that changes nothing (user_version rewritten in a transaction), so that a file or
+  // directory the process cannot write fails now with a clear DbError instead of at the first
+  // real write. Also refuses a connection SQLite opened read-only.
+  void probeWrite();
+  // Before opening: a DbError naming the culprit if the file (when it exists) or its directory
+  // cannot be written (permissions or a read-only file system; root is not exempt from the
+  // latter). SQLite would otherwise fail later, and obscurely, in WAL mode.
+  static void checkWritable(const std::string& path);
 
   // BEGIN IMMEDIATE … COMMIT; rolls back if destroyed without commit().
   class Tx {

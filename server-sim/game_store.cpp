@@ -242,6 +242,16 @@ std::optional<AgentLogin> GameStore::agentLogin(const std::string& name,
   return login;
 }
 
+std::optional<std::pair<std::string, std::string>> GameStore::agentIdentity(
+    std::int64_t agent_id) {
+  auto s = db_->prepare("SELECT name, config FROM agents WHERE id=?1");
+  s.args(agent_id);
+  if (!s.step()) return std::nullopt;
+  auto identity = std::make_pair(s.text(0), s.text(1));
+  s.run();
+  return identity;
+}
+
 void GameStore::setFirstPassword(std::int64_t agent_id, const std::string& pwhash,
                                  const std::string& owner) {
   db_->prepare("UPDATE agents SET pwhash=?2, owner=?3 WHERE id=?1 AND pwhash IS NULL")

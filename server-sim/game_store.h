@@ -64,6 +64,7 @@ class GameStore {
 
   // Agents
   std::optional<AgentLogin> agentLogin(const std::string& name, const std::string& config);
+  std::optional<std::pair<std::string, std::string>> agentIdentity(std::int64_t agent_id);
   void setFirstPassword(std::int64_t agent_id, const std::string& pwhash, const std::string& owner);
   void insertAgentIfNew(const std::string& name, const std::string& config,
                         const std::string& owner, const std::string& pwhash);

@@ -1,6 +1,9 @@
 // ghostball-server: the reference server (serve) and its administration on the database file
 // (create-match, create-tournament, results, export-game). A running server picks up matches
 // created by the admin subcommands within its poll interval.
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -72,6 +75,32 @@ void mountRoutes(http::HttpServer& web, const std::string& db_path) {
   viewer::mountViewer(web, db_path);
 }
 
+// The soft RLIMIT_NOFILE raised to the hard limit; returns the limit now in force. Every
+// connection is a descriptor: with the default soft limit (often 1024) an idle-socket flood
+// reaches it long before any cap would.
+std::size_t raiseFdLimit() {
+  rlimit r{};
+  if (::getrlimit(RLIMIT_NOFILE, &r) != 0) return 1024;
+  if (r.rlim_cur < r.rlim_max) {
+    rlimit want = r;
+    want.rlim_cur = r.rlim_max;
+    if (::setrlimit(RLIMIT_NOFILE, &want) == 0) r = want;
+  }
+  return r.rlim_cur == RLIM_INFINITY ? std::size_t{1} << 20 : static_cast<std::size_t>(r.rlim_cur);
+}
+
+// Keeps both listeners' total caps below the descriptor limit, with room for the database,
+// the threads and refusals, so the caps (not EMFILE) decide who is turned away.
+void fitCapsToFds(std::size_t fds, std::size_t& json_total, std::size_t& http_total) {
+  const std::size_t reserve = std::min<std::size_t>(128, fds / 4);
+  const std::size_t budget = fds - reserve;
+  if (json_total + http_total <= budget) return;
+  http_total = std::max<std::size_t>(1, std::min(http_total, budget / 4));
+  json_total = std::max<std::size_t>(1, budget - http_total);
+  spdlog::warn("descriptor limit {}: connection caps lowered to {} (JSON) and {} (HTTP)", fds,
+               json_total, http_total);
+}
+
 std::atomic<int> g_signal{0};
 void onSignal(int s) {
   g_signal.store(s);
@@ -111,6 +140,22 @@ int main(int argc, char** argv) {
   bool no_admin = false;
   serve->add_flag("--no-admin", no_admin,
                   "refuse admin requests on the agent port (use the subcommands on the file)");
+  std::size_t max_conns = ServerOptions{}.connections.total;
+  std::size_t max_conns_per_address = ServerOptions{}.connections.per_address;
+  std::size_t http_max_conns = http::HttpOptions{}.max_connections;
+  std::size_t http_max_conns_per_address = http::HttpOptions{}.max_connections_per_address;
+  serve->add_option("--max-connections", max_conns, "JSON port: connections in all")
+      ->check(CLI::Range(1, 1 << 20));
+  serve
+      ->add_option("--max-connections-per-address", max_conns_per_address,
+                   "JSON port: connections from one address")
+      ->check(CLI::Range(1, 1 << 20));
+  serve->add_option("--http-max-connections", http_max_conns, "HTTP: connections in all")
+      ->check(CLI::Range(1, 1 << 20));
+  serve
+      ->add_option("--http-max-connections-per-address", http_max_conns_per_address,
+                   "HTTP: connections from one address")
+      ->check(CLI::Range(1, 1 << 20));
   serve->add_flag("--fast-kdf", fast_kdf,
                   "hash passwords at libsodium's minimal cost (tests and benchmarks only)");
 
@@ -161,6 +206,9 @@ int main(int argc, char** argv) {
       o.workers = workers;
       if (fast_kdf) o.kdf = KdfCost::minimal();
       o.allow_admin = !no_admin;
+      fitCapsToFds(raiseFdLimit(), max_conns, http_max_conns);
+      o.connections.total = max_conns;
+      o.connections.per_address = max_conns_per_address;
       Server server(o);
       if (auto e = server.start()) {
         std::fprintf(stderr, "ghostball-server: %s\n", protocol::describe(*e).c_str());
@@ -174,6 +222,8 @@ int main(int argc, char** argv) {
         http::HttpOptions ho;
         ho.address = http_address;
         ho.port = static_cast<std::uint16_t>(http_port);
+        ho.max_connections = http_max_conns;
+        ho.max_connections_per_address = http_max_conns_per_address;
         web.emplace(ho);
         mountRoutes(*web, db);
         xmlrpc_backend.emplace(server);

@@ -32,11 +32,19 @@ Server::~Server() {
 std::optional<Error> Server::start() {
   if (started_) return Error{ErrorCode::kBusy, "server already started"};
   try {
+    Db::checkWritable(options_.db_path);
     store_ = std::make_unique<GameStore>(options_.db_path);
+    // A records file the server cannot write is reported now, not at the first game's end.
+    store_->db().probeWrite();
+    admin_store_ = std::make_unique<GameStore>(options_.db_path);
   } catch (const std::exception& e) {
+    store_.reset();
     return Error{ErrorCode::kInternalError, e.what()};
   }
   pool_ = std::make_unique<asio::thread_pool>(std::max(1, options_.workers));
+  login_ = std::make_unique<LoginGuard>(options_.login);
+  admin_queue_ = std::make_unique<WorkQueue>(1, options_.admin_queue);
+  limits_ = protocol::ConnectionLimits::create(options_.connections);
   work_.emplace(asio::make_work_guard(io_));
   {
     std::lock_guard<std::mutex> lock(mu_);
@@ -51,9 +59,19 @@ std::optional<Error> Server::start() {
   if (ec) return Error{ErrorCode::kConnectFailed, "bad address " + options_.host};
   auto listener = protocol::Listener::create(
       io_, protocol::tcp::endpoint(address, options_.port), options_.session,
-      [this](const protocol::tcp::endpoint&) -> std::shared_ptr<protocol::SessionHandler> {
+      [this](const protocol::tcp::endpoint& remote) -> std::shared_ptr<protocol::SessionHandler> {
         if (stopping_.load()) return nullptr;
+        protocol::ConnectionLimits::Verdict why{};
+        auto slot = limits_->admit(remote.address().to_string(), &why);
+        if (!slot) {
+          spdlog::warn("refused a connection from {}: {}", remote.address().to_string(),
+                       why == protocol::ConnectionLimits::Verdict::kAddressFull
+                           ? "the address has its share of connections"
+                           : "the server has its maximum of connections");
+          return nullptr;
+        }
         auto h = std::make_shared<ConnHandler>(*this);
+        h->slot_ = std::move(slot);
         std::lock_guard<std::mutex> lock(mu_);
         conns_.insert(h);
         return h;
@@ -100,6 +118,9 @@ void Server::stop() {
   }
   for (auto& s : sessions)
     s->closeWithError(Error{ErrorCode::kShuttingDown, "server stopping; reconnect later"});
+  // Queued password checks and admin commands are dropped (answered shutting_down), not run.
+  login_->stop();
+  admin_queue_->stop();
   pool_->join();
   asio::post(io_, [this] {
     std::lock_guard<std::mutex> lock(mu_);
@@ -126,15 +147,17 @@ void Server::stop() {
   }
   listener_.reset();
   poll_timer_.reset();
+  admin_store_.reset();
   store_.reset();
   spdlog::info("ghostball-server stopped");
 }
 
 std::shared_ptr<Server::LocalConnection> Server::connectLocal(
-    std::function<void(const protocol::Message&)> sink) {
+    std::function<void(const protocol::Message&)> sink, std::string remote) {
   auto h = std::make_shared<ConnHandler>(*this);
   h->sink_ = std::move(sink);
-  h->remote_ = "local";
+  h->remote_ = remote;
+  h->address_ = std::move(remote);
   h->hello_ = true;
   return std::shared_ptr<LocalConnection>(new LocalConnection(std::move(h)));
 }
@@ -161,13 +184,21 @@ std::size_t Server::activeGames() {
 // ---------------------------------------------------------------------------------------------
 // Matches and games (mu_ held)
 
+namespace {
+// How soon a transition whose record failed (a full disk) is tried again.
+constexpr std::chrono::seconds kFaultRetry{1};
+}  // namespace
+
 void Server::recover() {
   for (auto id : store_->matchIds("running")) startMatch(id);
   pickUpScheduled();
 }
 
+// In batches: a huge tournament scheduled at once must not hold the games' lock for long.
 void Server::pickUpScheduled() {
-  for (auto id : store_->matchIds("scheduled")) startMatch(id);
+  const auto ids = store_->matchIds("scheduled");
+  const std::size_t n = std::min(ids.size(), std::max<std::size_t>(1, options_.pickup_batch));
+  for (std::size_t i = 0; i < n; ++i) startMatch(ids[i]);
 }
 
 // Loads a scheduled or running match and makes sure its current game is in play.
@@ -175,43 +206,57 @@ void Server::startMatch(std::int64_t match_id) {
   if (matches_.count(match_id)) return;
   auto stored = store_->loadMatch(match_id);
   if (!stored) return;
-  Db::Tx tx = store_->transaction();
+  LiveMatch match;
+  static_cast<MatchSetup&>(match) = stored->setup;
+  match.games_done = stored->games_done;
+  std::vector<std::unique_ptr<LiveGame>> games;
+  std::size_t resumed = 0;  // games[0 .. resumed) were in play; any other is new
+  bool finished = false;
+  {
+    Db::Tx tx = store_->transaction();
+    if (stored->status == "scheduled") store_->markMatchRunning(match_id);
+    // An unfinished game resumes from its last recorded state, with the recorded clocks.
+    for (GameInPlay& play : store_->gamesInPlay(match_id)) {
+      auto rt = std::make_unique<LiveGame>();
+      static_cast<GameInPlay&>(*rt) = std::move(play);
+      rt->pending_since = Clock::now();
+      games.push_back(std::move(rt));
+    }
+    resumed = games.size();
+    if (games.empty()) {
+      if (match.games_done < match.games) {
+        games.push_back(writeNewGame(match, match.games_done));
+      } else {
+        store_->markMatchFinished(match_id);
+        finished = true;
+      }
+    }
+    tx.commit();
+  }
   if (stored->status == "scheduled") {
-    store_->markMatchRunning(match_id);
     const MatchSetup& m = stored->setup;
     spdlog::info("match {} start: agent {} vs agent {}, {} games, {} rules, clock {} s, {}",
                  match_id, m.agent[0], m.agent[1], m.games, rules::rulesetName(m.ruleset), m.clock,
                  matchModeName(m.mode));
   }
-  LiveMatch& match = matches_[match_id];
-  static_cast<MatchSetup&>(match) = stored->setup;
-  match.games_done = stored->games_done;
-  // An unfinished game resumes from its last recorded state, with the recorded clocks.
-  bool resumed = false;
-  for (GameInPlay& play : store_->gamesInPlay(match_id)) {
-    auto rt = std::make_unique<LiveGame>();
-    static_cast<GameInPlay&>(*rt) = std::move(play);
-    rt->pending_since = Clock::now();
-    spdlog::info("game {} resumed at state {} (clocks {} / {})", rt->id, rt->state_id,
-                 rt->state.time_left, rt->state.time_left_opp);
-    resumed = true;
-    games_[rt->id] = std::move(rt);
+  if (finished) return;
+  matches_[match_id] = match;
+  for (std::size_t i = 0; i < games.size(); ++i) {
+    auto& g = games[i];
+    if (i >= resumed)
+      spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}", g->id,
+                   match_id, g->game_no + 1, match.games, g->player[0], g->player[1]);
+    else
+      spdlog::info("game {} resumed at state {} (clocks {} / {})", g->id, g->state_id,
+                   g->state.time_left, g->state.time_left_opp);
+    LiveGame& live = *g;
+    games_[g->id] = std::move(g);
+    announce(live);
   }
-  if (!resumed) {
-    if (match.games_done < match.games) {
-      startGame(match);
-    } else {
-      store_->markMatchFinished(match_id);
-      matches_.erase(match_id);
-    }
-  }
-  tx.commit();
-  for (auto& [id, game] : games_)
-    if (game->match_id == match_id) announce(*game);
 }
 
-void Server::startGame(LiveMatch& m) {
-  const int game_no = m.games_done;
+// Records the match's game `game_no` and its first state; memory is the caller's to update.
+std::unique_ptr<Server::LiveGame> Server::writeNewGame(const LiveMatch& m, int game_no) {
   const NewGame fresh = newGame(m, game_no);
   auto g = std::make_unique<LiveGame>();
   g->match_id = m.id;
@@ -221,50 +266,61 @@ void Server::startGame(LiveMatch& m) {
   g->state = fresh.state;
   g->id = store_->insertGame(m.id, fresh);
   g->seq = 0;
-  recordState(*g);
-  spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}", g->id, m.id,
-               game_no + 1, m.games, g->player[0], g->player[1]);
-  games_[g->id] = std::move(g);
+  g->state_id = store_->insertState(*g);
+  g->attempts = 0;
+  g->pending_since = Clock::now();
+  return g;
 }
 
-void Server::recordState(LiveGame& g) {
-  g.state_id = store_->insertState(g);
-  g.handed_out = false;
-  g.pending_since = Clock::now();
-  g.attempts = 0;
-}
-
-// Ends a game (within the caller's transaction), starts the match's next one if any. `g` is
-// destroyed; returns the id of the next game (0: none) for announce() after the commit.
-void Server::endGame(LiveGame& g, const GameOver& over) {
+// Records a game's end and what follows it (the match's next game, or the match's end).
+Server::EndPlan Server::writeEnd(const GameInPlay& g, const GameOver& over) {
+  EndPlan plan;
   store_->finishGame(g.id, over);
-  spdlog::info("game {} end: winner {}, end reason {} ({})", g.id,
+  plan.notices = endedNotices(g, over);
+  auto it = matches_.find(g.match_id);
+  if (it == matches_.end()) return plan;
+  const LiveMatch& m = it->second;
+  if (m.games_done + 1 < m.games) {
+    plan.next = writeNewGame(m, m.games_done + 1);
+  } else {
+    store_->markMatchFinished(m.id);
+    plan.match_finished = true;
+  }
+  return plan;
+}
+
+// After the commit of writeEnd's transaction: the game leaves memory, the next one enters, the
+// agents are told (an agent is never told of an end that a crash could still lose).
+void Server::applyEnd(std::int64_t game_id, const GameOver& over, EndPlan plan) {
+  spdlog::info("game {} end: winner {}, end reason {} ({})", game_id,
                over.winner ? std::to_string(*over.winner) : std::string("none"),
                static_cast<int>(over.reason), rules::endReasonName(over.reason));
-  for (auto& notice : endedNotices(g, over)) ended_unsent_.push_back(std::move(notice));
-  if (g.timer) g.timer->cancel();
-  const auto match_id = g.match_id;
-  games_.erase(g.id);  // g is gone
-  auto it = matches_.find(match_id);
-  if (it == matches_.end()) return;
-  LiveMatch& m = it->second;
-  ++m.games_done;
-  if (m.games_done < m.games) {
-    startGame(m);
-  } else {
-    store_->markMatchFinished(match_id);
-    spdlog::info("match {} end: {} games played", match_id, m.games_done);
-    matches_.erase(it);
+  auto git = games_.find(game_id);
+  if (git == games_.end()) return;
+  const auto match_id = git->second->match_id;
+  if (git->second->timer) git->second->timer->cancel();
+  games_.erase(git);
+  LiveGame* next = nullptr;
+  if (auto it = matches_.find(match_id); it != matches_.end()) {
+    LiveMatch& m = it->second;
+    ++m.games_done;
+    if (plan.next) {
+      next = plan.next.get();
+      spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}",
+                   next->id, m.id, next->game_no + 1, m.games, next->player[0], next->player[1]);
+      games_[next->id] = std::move(plan.next);
+    }
+    if (plan.match_finished) {
+      spdlog::info("match {} end: {} games played", match_id, m.games_done);
+      matches_.erase(it);
+    }
   }
-}
-
-void Server::sendEndedNotices() {
-  for (const auto& [agent, notice] : ended_unsent_) {
+  for (const auto& [agent, notice] : plan.notices) {
     auto a = agents_.find(agent);
     if (a == agents_.end()) continue;
     for (auto* c : a->second.conns) c->send(notice);
   }
-  ended_unsent_.clear();
+  if (next != nullptr) announce(*next);
 }
 
 protocol::PendingShot Server::handOut(LiveGame& g) {
@@ -354,17 +410,26 @@ void Server::onDeadline(std::int64_t game_id, std::int64_t state_id) {
   spdlog::info("game {} state {}: agent {} {}", game_id, state_id, g.toMove(),
                over->reason == rules::EndReason::kTime ? "lost on time"
                                                        : "never collected its state (crashed)");
+  EndPlan plan;
   try {
     Db::Tx tx = store_->transaction();
-    const auto next_match = g.match_id;
-    endGame(g, *over);
+    plan = writeEnd(g, *over);
     tx.commit();
-    sendEndedNotices();
-    announceNextGame(next_match);
   } catch (const std::exception& e) {
-    ended_unsent_.clear();
-    spdlog::error("game {}: recording a timeout failed: {}", game_id, e.what());
+    spdlog::error("game {}: recording a timeout failed: {}; retrying", game_id, e.what());
+    retryDeadline(g);
+    return;
   }
+  applyEnd(game_id, *over, std::move(plan));
+}
+
+void Server::retryDeadline(LiveGame& g) {
+  if (!g.timer) g.timer = std::make_unique<asio::steady_timer>(io_);
+  g.timer->expires_after(kFaultRetry);
+  g.timer->async_wait([this, gid = g.id, sid = g.state_id](const boost::system::error_code& e) {
+    if (e || stopping_.load()) return;
+    asio::post(*pool_, [this, gid, sid] { onDeadline(gid, sid); });
+  });
 }
 
 void Server::dropConn(ConnHandler* conn, std::int64_t agent_id) {

@@ -12,7 +12,13 @@
 //  * a deadline timer per pending state: loss on time, or crashed for a state nobody collects
 //    within its clock + unclaimed_grace;
 //  * every transition is one SQLite transaction, so after kill -9 a restart on the same file
-//    resumes every unfinished game from its last recorded state with the recorded clocks.
+//    resumes every unfinished game from its last recorded state with the recorded clocks. A
+//    transition is computed, written and committed before memory changes: a failed commit (a
+//    full disk) leaves the game as it was, its pending state still submittable;
+//  * bounded work per client (issue 15): password checks on their own small pool with failed-
+//    login backoff (login_guard.h), administration on its own thread and database connection
+//    (work_queue.h), connection caps per address and in total, a deadline for hello and
+//    register_agent, a cap on requests in flight per connection and output backpressure.
 #pragma once
 
 #include <atomic>
@@ -33,6 +39,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <nlohmann/json.hpp>
 
+#include "protocol/connection_limits.h"
 #include "protocol/errors.h"
 #include "protocol/listener.h"
 #include "protocol/messages.h"
@@ -40,21 +47,38 @@
 #include "rules/names.h"
 #include "server-sim/db.h"
 #include "server-sim/game_store.h"
+#include "server-sim/login_guard.h"
 #include "server-sim/match_engine.h"
 #include "server-sim/password.h"
 #include "server-sim/records.h"
+#include "server-sim/work_queue.h"
 
 namespace ghostball::server {
 
 namespace asio = boost::asio;
 using Clock = std::chrono::steady_clock;
 
+// The server's sessions: a client that does not read is cut at a few MB (not the library's
+// 32 MB), and it is not served while a quarter MB of answers waits for it.
+inline protocol::SessionOptions serverSessionOptions() {
+  protocol::SessionOptions o;
+  o.max_write_queue_bytes = 4u << 20;
+  o.pause_reading_above = 256u << 10;
+  return o;
+}
+
 struct ServerOptions {
   std::string db_path = "ghostball.db";
   std::string host = "127.0.0.1";
   std::uint16_t port = 4590;  // 0: any free port (see Server::port())
   int workers = 2;
-  protocol::SessionOptions session{};
+  protocol::SessionOptions session = serverSessionOptions();
+  protocol::ConnectionCaps connections{};  // the JSON port's, per remote address and in total
+  std::chrono::milliseconds register_deadline{10'000};  // hello + register_agent, from connect
+  int max_in_flight = 16;          // requests of one connection awaiting their answer
+  LoginGuardOptions login{};       // the password checks' pool and failed-login backoff
+  std::size_t admin_queue = 32;    // admin commands waiting for the admin thread
+  std::size_t pickup_batch = 16;   // scheduled matches started per db_poll tick
   bool allow_admin = true;                               // accept admin requests on the protocol
   std::chrono::milliseconds max_long_poll{60'000};       // the server's cap on wait_ms
   std::chrono::milliseconds unclaimed_grace{3'600'000};  // FastFiz's 1 h before "crashed"
@@ -80,8 +104,13 @@ class Server {
   std::uint16_t port() const { return port_; }
 
   // Administration (thread-safe, synchronous): create_match, create_tournament, results,
-  // export_game, match_status, list_agents. The same commands the protocol's admin message runs.
+  // export_game, match_status, list_agents. The same commands the protocol's admin message runs,
+  // on the admin thread with its own database connection, never holding the games' lock while
+  // it reads or bulk-inserts (overloaded when its queue is full).
   protocol::Result<nlohmann::json> admin(const std::string& command, const nlohmann::json& args);
+
+  // An agent's (name, config), for the XML-RPC gateway's logins by id; nullopt: no such agent.
+  std::optional<std::pair<std::string, std::string>> agentIdentity(std::int64_t agent_id);
 
   // For tests: the number of games currently being played, and of finished matches.
   std::size_t activeGames();
@@ -104,7 +133,9 @@ class Server {
     explicit LocalConnection(std::shared_ptr<ConnHandler> handler) : handler_(std::move(handler)) {}
     std::shared_ptr<ConnHandler> handler_;
   };
-  std::shared_ptr<LocalConnection> connectLocal(std::function<void(const protocol::Message&)> sink);
+  // `remote`: the caller's address, for the failed-login backoff (the XML-RPC client's).
+  std::shared_ptr<LocalConnection> connectLocal(std::function<void(const protocol::Message&)> sink,
+                                                std::string remote = "local");
 
  private:
   class ConnHandler;
@@ -130,33 +161,42 @@ class Server {
     std::unique_ptr<asio::steady_timer> timer;
   };
 
-  // Everything below runs with mu_ held.
+  // Everything below runs with mu_ held. A transition is written (write*) in the caller's
+  // transaction and applied to memory (apply*) only after its commit.
+  struct EndPlan {  // what a game's end changes once committed
+    std::vector<std::pair<std::int64_t, protocol::GameEnded>> notices;  // to agents
+    std::unique_ptr<LiveGame> next;  // the match's next game, recorded
+    bool match_finished = false;
+  };
   void recover();
   void pickUpScheduled();
   void startMatch(std::int64_t match_id);
-  void startGame(LiveMatch& m);                     // within a transaction
-  void recordState(LiveGame& g);                    // within a transaction
-  void endGame(LiveGame& g, const GameOver& over);  // within a transaction
+  std::unique_ptr<LiveGame> writeNewGame(const LiveMatch& m, int game_no);
+  EndPlan writeEnd(const GameInPlay& g, const GameOver& over);
+  void applyEnd(std::int64_t game_id, const GameOver& over, EndPlan plan);  // erases the game
   void announce(LiveGame& g);  // after commit: long polls, your_turn, the deadline timer
   void armTimer(LiveGame& g);
+  void retryDeadline(LiveGame& g);  // a timeout whose record failed: try again shortly
   void onDeadline(std::int64_t game_id, std::int64_t state_id);
   protocol::PendingShot handOut(LiveGame& g);
   LiveGame* pendingFor(std::int64_t agent_id);
-  // game_ended notices wait for their transaction's commit: an agent is never told of a game
-  // end that a crash before the commit would lose (the game would resume after a restart).
-  using EndedNotice = std::pair<std::int64_t, protocol::GameEnded>;  // to an agent
-  void sendEndedNotices();                                           // after commit
-  void announceNextGame(std::int64_t match_id);  // after commit, when a game of it ended
-  void recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r);  // within a tx
   void dropConn(ConnHandler* conn, std::int64_t agent_id);
-  nlohmann::json adminLocked(const std::string& command, const nlohmann::json& args);
-  // The admin commands, one each (server_admin.cpp's table names them).
-  nlohmann::json adminCreateMatch(const nlohmann::json& args);
-  nlohmann::json adminCreateTournament(const nlohmann::json& args);
-  nlohmann::json adminResults(const nlohmann::json& args);
-  nlohmann::json adminExportGame(const nlohmann::json& args);
-  nlohmann::json adminMatchStatus(const nlohmann::json& args);
-  nlohmann::json adminListAgents(const nlohmann::json& args);
+  // The admin commands, one each (server_admin.cpp's table names them), on the admin thread
+  // with its own store.
+  using AdminCommand = nlohmann::json (Server::*)(GameStore&, const nlohmann::json&);
+  static AdminCommand adminCommand(const std::string& command);
+  protocol::Result<nlohmann::json> runAdmin(GameStore& store, const std::string& command,
+                                            const nlohmann::json& args);
+  // Queues `command` for the admin thread; `done` gets the answer there (overloaded at once if
+  // the queue is full, shutting_down if the server stops first).
+  void postAdmin(std::string command, nlohmann::json args,
+                 std::function<void(protocol::Result<nlohmann::json>)> done);
+  nlohmann::json adminCreateMatch(GameStore& store, const nlohmann::json& args);
+  nlohmann::json adminCreateTournament(GameStore& store, const nlohmann::json& args);
+  nlohmann::json adminResults(GameStore& store, const nlohmann::json& args);
+  nlohmann::json adminExportGame(GameStore& store, const nlohmann::json& args);
+  nlohmann::json adminMatchStatus(GameStore& store, const nlohmann::json& args);
+  nlohmann::json adminListAgents(GameStore& store, const nlohmann::json& args);
 
   // Request handling (called from a connection's strand).
   void handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req);
@@ -171,13 +211,16 @@ class Server {
   std::unique_ptr<asio::thread_pool> pool_;
   std::thread io_thread_;
   std::shared_ptr<protocol::Listener> listener_;
+  std::shared_ptr<protocol::ConnectionLimits> limits_;
+  std::unique_ptr<LoginGuard> login_;
+  std::unique_ptr<GameStore> admin_store_;  // the admin thread's connection
+  std::unique_ptr<WorkQueue> admin_queue_;
   std::unique_ptr<asio::steady_timer> poll_timer_;
   std::uint16_t port_ = 0;
   bool started_ = false;
   std::atomic<bool> stopping_{false};
 
   std::mutex mu_;
-  std::vector<EndedNotice> ended_unsent_;  // games ended in the open transaction
   std::unique_ptr<GameStore> store_;
   std::map<std::int64_t, AgentLinks> agents_;
   std::map<std::int64_t, LiveMatch> matches_;

@@ -1,6 +1,10 @@
-// The admin commands, the same for the protocol's admin message and Server::admin().
+// The admin commands, the same for the protocol's admin message and Server::admin(). They run
+// on the admin thread with its own database connection (SQLite's WAL lets it read while the
+// games write), never holding the games' lock (mu_) for a read or a bulk insert: an export of a
+// long game or a big tournament cannot stall play.
 #include "server-sim/server.h"
 
+#include <future>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -20,13 +24,44 @@ struct AdminError {
   throw AdminError{Error{code, std::move(msg)}};
 }
 
+// A round robin of n agents is n(n-1)/2 matches: 64 agents make 2016, scheduled in one command.
+constexpr std::size_t kMaxTournamentAgents = 64;
+
 }  // namespace
 
+void Server::postAdmin(std::string command, json args,
+                       std::function<void(protocol::Result<json>)> done) {
+  if (!admin_queue_ || stopping_.load()) {
+    done(Error{ErrorCode::kShuttingDown, "server not running"});
+    return;
+  }
+  auto shared_done = std::make_shared<std::function<void(protocol::Result<json>)>>(std::move(done));
+  const bool queued = admin_queue_->post(
+      [this, command = std::move(command), args = std::move(args), shared_done] {
+        (*shared_done)(runAdmin(*admin_store_, command, args));
+      },
+      [shared_done] { (*shared_done)(Error{ErrorCode::kShuttingDown, "server stopping"}); });
+  if (!queued)
+    (*shared_done)(Error{ErrorCode::kOverloaded, "admin commands are queued to the limit; retry"});
+}
+
 protocol::Result<json> Server::admin(const std::string& command, const json& args) {
+  auto p = std::make_shared<std::promise<protocol::Result<json>>>();
+  auto answer = p->get_future();
+  postAdmin(command, args, [p](protocol::Result<json> r) { p->set_value(std::move(r)); });
+  return answer.get();
+}
+
+std::optional<std::pair<std::string, std::string>> Server::agentIdentity(std::int64_t agent_id) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (!store_) return Error{ErrorCode::kShuttingDown, "server not running"};
+  if (!store_) return std::nullopt;
+  return store_->agentIdentity(agent_id);
+}
+
+protocol::Result<json> Server::runAdmin(GameStore& store, const std::string& command,
+                                        const json& args) {
   try {
-    return adminLocked(command, args);
+    return (this->*adminCommand(command))(store, args);
   } catch (const AdminError& e) {
     return e.error;
   } catch (const std::invalid_argument& e) {
@@ -52,9 +87,8 @@ std::int64_t requiredId(const json& args, const char* key) {
 
 }  // namespace
 
-json Server::adminLocked(const std::string& command, const json& args) {
-  using Command = json (Server::*)(const json&);
-  static const std::map<std::string_view, Command> kCommands{
+Server::AdminCommand Server::adminCommand(const std::string& command) {
+  static const std::map<std::string_view, AdminCommand> kCommands{
       {"create_match", &Server::adminCreateMatch},
       {"create_tournament", &Server::adminCreateTournament},
       {"results", &Server::adminResults},
@@ -65,16 +99,18 @@ json Server::adminLocked(const std::string& command, const json& args) {
   const auto it = kCommands.find(command);
   if (it == kCommands.end())
     adminFail(ErrorCode::kUnknownCommand, "no admin command '" + command + "'");
-  return (this->*(it->second))(args);
+  return it->second;
 }
 
-json Server::adminCreateMatch(const json& args) {
-  const auto id = createMatch(store_->db(), matchSpecFromJson(args));
-  startMatch(id);
+json Server::adminCreateMatch(GameStore& store, const json& args) {
+  const auto id = createMatch(store.db(), matchSpecFromJson(args));
+  // Written on the admin connection; starting one match under the lock is short.
+  std::lock_guard<std::mutex> lock(mu_);
+  if (store_) startMatch(id);
   return {{"match_id", id}};
 }
 
-json Server::adminCreateTournament(const json& args) {
+json Server::adminCreateTournament(GameStore& store, const json& args) {
   json rest = args;
   std::string name = "tournament";
   if (rest.contains("name")) {
@@ -89,33 +125,37 @@ json Server::adminCreateTournament(const json& args) {
     if (!a.is_string()) throw std::invalid_argument("agents: a list of agent names");
     agents.push_back(a.get<std::string>());
   }
+  if (agents.size() > kMaxTournamentAgents)
+    throw std::invalid_argument("agents: at most " + std::to_string(kMaxTournamentAgents) +
+                                " per tournament, got " + std::to_string(agents.size()));
   rest.erase("agents");
   rest["agents"] = json::array({"_a", "_b"});
-  const auto id = createTournament(store_->db(), name, agents, matchSpecFromJson(rest));
-  pickUpScheduled();
+  // Inserted on the admin connection without the games' lock; the poll starts the matches in
+  // batches (pickup_batch per tick).
+  const auto id = createTournament(store.db(), name, agents, matchSpecFromJson(rest));
   return {{"tournament_id", id}};
 }
 
-json Server::adminResults(const json& args) {
-  return results(store_->db(), optionalId(args, "match_id"), optionalId(args, "tournament_id"));
+json Server::adminResults(GameStore& store, const json& args) {
+  return results(store.db(), optionalId(args, "match_id"), optionalId(args, "tournament_id"));
 }
 
-json Server::adminExportGame(const json& args) {
+json Server::adminExportGame(GameStore& store, const json& args) {
   const auto id = requiredId(args, "game_id");
-  auto g = exportGame(store_->db(), id);
+  auto g = exportGame(store.db(), id);
   if (!g) adminFail(ErrorCode::kNotFound, "no game " + std::to_string(id));
   return *g;
 }
 
-json Server::adminMatchStatus(const json& args) {
+json Server::adminMatchStatus(GameStore& store, const json& args) {
   const auto id = requiredId(args, "match_id");
-  auto status = store_->matchStatus(id);
+  auto status = store.matchStatus(id);
   if (!status) adminFail(ErrorCode::kNotFound, "no match " + std::to_string(id));
   return *status;
 }
 
-json Server::adminListAgents(const json&) {
-  return store_->listAgents();
+json Server::adminListAgents(GameStore& store, const json&) {
+  return store.listAgents();
 }
 
 }  // namespace ghostball::server

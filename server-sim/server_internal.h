@@ -12,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include "protocol/messages.h"
 #include "protocol/session.h"
@@ -42,6 +43,20 @@ class Server::ConnHandler : public protocol::SessionHandler,
   void onOpen(protocol::Session& s) override {
     session_ = s.shared_from_this();
     remote_ = s.remote();
+    address_ = slot_ ? slot_->address() : protocol::addressOf(remote_);
+    // An unregistered connection holds a place and a descriptor for nothing: it gets far less
+    // time than the line timeout to say hello and register.
+    if (server_.options_.register_deadline.count() > 0) {
+      register_timer_ = std::make_unique<asio::steady_timer>(s.executor(),
+                                                             server_.options_.register_deadline);
+      register_timer_->async_wait([weak = weak_from_this()](const boost::system::error_code& e) {
+        auto self = weak.lock();
+        if (e || !self || self->agent_id_.load() != 0) return;
+        if (auto session = self->session())
+          session->closeWithError(Error{ErrorCode::kTimeout, "no register_agent in time"},
+                                  protocol::CloseCause::kReadTimeout);
+      });
+    }
   }
 
   void onMessage(protocol::Session&, json j) override { handle(std::move(j)); }
@@ -50,15 +65,25 @@ class Server::ConnHandler : public protocol::SessionHandler,
   void handle(json j) {
     auto decoded = protocol::fromJson(j);
     if (!decoded) {
-      reject(protocol::errorFor(j, decoded.error()));
+      rejectUncounted(protocol::errorFor(j, decoded.error()));
       return;
     }
     Message& m = decoded.value();
     if (!protocol::isRequest(m)) {
-      reject(protocol::ErrorResponse{
+      rejectUncounted(protocol::ErrorResponse{
           protocol::messageId(m),
           Error{ErrorCode::kBadRequest,
                 std::string(protocol::messageType(m)) + " is not a request"}});
+      return;
+    }
+    // Every request is answered exactly once, with its id (send() counts it down): a client may
+    // pipeline, but not make the server hold unbounded work for it.
+    if (in_flight_.fetch_add(1) >= server_.options_.max_in_flight) {
+      reject(protocol::ErrorResponse{
+          protocol::messageId(m),
+          Error{ErrorCode::kOverloaded,
+                std::to_string(server_.options_.max_in_flight) +
+                    " requests of this connection are in flight; wait for their answers"}});
       return;
     }
     if (auto* h = std::get_if<protocol::Hello>(&m)) {
@@ -87,13 +112,14 @@ class Server::ConnHandler : public protocol::SessionHandler,
             id, Error{ErrorCode::kForbidden, "admin commands need an admin session"}});
         return;
       }
-      asio::post(*server_.pool_, [self = shared_from_this(), req = std::move(*a)] {
-        auto res = self->server_.admin(req.command, req.args);
-        if (res)
-          self->send(protocol::AdminResult{req.id, res.value()});
-        else
-          self->reject(protocol::ErrorResponse{req.id, res.error()});
-      });
+      const RequestId rid = a->id;
+      server_.postAdmin(std::move(a->command), std::move(a->args),
+                        [self = shared_from_this(), rid](protocol::Result<json> res) {
+                          if (res)
+                            self->send(protocol::AdminResult{rid, res.value()});
+                          else
+                            self->reject(protocol::ErrorResponse{rid, res.error()});
+                        });
     } else if (agent_id_.load() == 0) {
       reject(protocol::ErrorResponse{id, Error{ErrorCode::kNotRegistered, "register_agent first"}});
     } else if (auto* g = std::get_if<protocol::GetShot>(&m)) {
@@ -109,10 +135,25 @@ class Server::ConnHandler : public protocol::SessionHandler,
   }
 
   void send(const Message& m) {
+    if (protocol::messageId(m)) {
+      // An answer: one request fewer in flight (never below zero).
+      int n = in_flight_.load();
+      while (n > 0 && !in_flight_.compare_exchange_weak(n, n - 1)) {
+      }
+    }
+    sendUncounted(m);
+  }
+  void sendUncounted(const Message& m) {
     if (auto s = session_.lock())
       s->send(protocol::toJson(m));
     else if (sink_)
       sink_(m);
+  }
+  // For input that never became a request (it was not counted in).
+  void rejectUncounted(const protocol::ErrorResponse& e) {
+    spdlog::warn("{} (agent {}): rejected: {}", remote_, agent_id_.load(),
+                 protocol::describe(e.error));
+    sendUncounted(e);
   }
   // Every rejected client input is a warning.
   void reject(const protocol::ErrorResponse& e) {
@@ -129,6 +170,10 @@ class Server::ConnHandler : public protocol::SessionHandler,
   std::function<void(const Message&)> sink_;  // a LocalConnection's (set before first use)
   std::weak_ptr<protocol::Session> session_;
   std::string remote_;
+  std::string address_;  // remote_ without the port: the key of the per-address limits
+  std::unique_ptr<protocol::ConnectionLimits::Slot> slot_;  // a socket's place in the caps
+  std::unique_ptr<asio::steady_timer> register_timer_;
+  std::atomic<int> in_flight_{0};
   bool hello_ = false;                     // strand only
   std::atomic<std::int64_t> agent_id_{0};  // set under mu_
   bool long_poll_ = false;                 // under mu_

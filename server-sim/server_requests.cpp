@@ -1,5 +1,6 @@
-// The server's request handling: register_agent (password checks on the worker pool), get_shot
-// with its long polls, and submit_shot (checks, then the match engine's step on the pool).
+// The server's request handling: register_agent (password checks on the login guard's own pool,
+// never the game workers), get_shot with its long polls, and submit_shot (checks, then the
+// match engine's step on the pool, recorded before memory changes).
 #include "server-sim/server.h"
 
 #include <algorithm>
@@ -16,7 +17,18 @@ namespace ghostball::server {
 // Requests
 
 void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
-  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req)] {
+  // Refused without hashing while the address or the agent is backing off from a failure.
+  const std::string agent_key = req.name + '\n' + req.config;
+  if (const auto wait = login_->begin(conn->address_, agent_key)) {
+    conn->reject(req.id, ErrorCode::kOverloaded,
+                 wait->count() == 0 ? std::string("a login of this agent or address is being "
+                                                  "checked; retry")
+                                    : "too many failed logins; retry in " +
+                                          std::to_string(wait->count()) + " ms");
+    return;
+  }
+  const RequestId rid = req.id;
+  auto check = [this, conn, agent_key, req = std::move(req)] {
     try {
       std::optional<std::int64_t> id;
       std::optional<std::string> hash;
@@ -29,6 +41,7 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
       }
       if (hash) {
         if (!verifyPassword(*hash, req.password)) {
+          login_->failed(conn->address_, agent_key);
           conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
           return;
         }
@@ -46,9 +59,11 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
         if (login->pwhash != h) hash = login->pwhash.value_or("");
       }
       if (hash && !verifyPassword(*hash, req.password)) {
+        login_->failed(conn->address_, agent_key);
         conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
         return;
       }
+      login_->succeeded(conn->address_, agent_key);
       {
         std::lock_guard<std::mutex> lock(mu_);
         const auto old = conn->agent_id_.load();
@@ -59,10 +74,19 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
       spdlog::info("agent {} '{}' registered from {}", *id, req.name, conn->remote_);
       conn->send(protocol::RegisterAgentResult{req.id, *id});
     } catch (const std::exception& e) {
+      login_->abandoned(conn->address_, agent_key);
       spdlog::error("register_agent: {}", e.what());
       conn->reject(req.id, ErrorCode::kInternalError, e.what());
     }
-  });
+  };
+  const std::string address = conn->address_;
+  if (!login_->post(std::move(check), [this, conn, rid, agent_key] {
+        login_->abandoned(conn->address_, agent_key);
+        conn->reject(rid, ErrorCode::kShuttingDown, "server stopping");
+      })) {
+    login_->abandoned(address, agent_key);
+    conn->reject(rid, ErrorCode::kOverloaded, "password checks are queued to the limit; retry");
+  }
 }
 
 void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req) {
@@ -189,46 +213,43 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
   }
   LiveGame& g = *it->second;
   g.in_flight = false;
+  // Compute and write on a copy; memory follows only a successful commit, so after a failed one
+  // (a full disk) the same state is pending again and a resubmission plays it.
+  GameInPlay after = g;
+  if (step.next_state) {
+    after.state = *step.next_state;
+    ++after.seq;
+  }
+  EndPlan plan;
   try {
     Db::Tx tx = store_->transaction();
-    recordShot(g, agent_id, step.record);
-    const auto match_id = g.match_id;
-    std::int64_t announce_game = 0;  // the game whose new state is pending after the commit
-    if (step.next_state) {
-      g.state = *step.next_state;
-      ++g.seq;
-      recordState(g);
-      if (!step.over) announce_game = g.id;
-    }
-    if (step.over) endGame(g, *step.over);  // g is gone
+    store_->insertShot(g, agent_id, step.record);
+    if (step.next_state) after.state_id = store_->insertState(after);
+    if (step.over) plan = writeEnd(after, *step.over);
     tx.commit();
-    sendEndedNotices();
-    if (announce_game != 0) {
-      announce(*games_.at(announce_game));
-    } else if (step.over) {
-      announceNextGame(match_id);
-    }
-    if (step.error)
-      conn->reject(protocol::ErrorResponse{req.id, *step.error});
-    else
-      conn->send(protocol::SubmitShotResult{req.id, step.status});
   } catch (const std::exception& e) {
-    ended_unsent_.clear();
+    --g.attempts;  // this attempt left no record: a restart would count it so too
     spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
-    conn->reject(req.id, ErrorCode::kInternalError, "database failure");
+    conn->reject(req.id, ErrorCode::kInternalError, "database failure; retry later");
+    return;
   }
-}
-
-void Server::recordShot(const LiveGame& g, std::int64_t agent_id, const ShotRecord& r) {
-  store_->insertShot(g, agent_id, r);
+  const ShotRecord& r = step.record;
   spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, r.result,
                r.foul ? ", foul" : "", r.time_spent);
-}
-
-// A game just ended: the match's next game (if any) is pending now.
-void Server::announceNextGame(std::int64_t match_id) {
-  for (auto& [id, game] : games_)
-    if (game->match_id == match_id && game->seq == 0 && !game->handed_out) announce(*game);
+  if (step.next_state) {
+    static_cast<GameInPlay&>(g) = after;
+    g.attempts = 0;
+    g.handed_out = false;
+    g.pending_since = Clock::now();
+  }
+  if (step.over)
+    applyEnd(g.id, *step.over, std::move(plan));  // g is gone
+  else if (step.next_state)
+    announce(g);
+  if (step.error)
+    conn->reject(protocol::ErrorResponse{req.id, *step.error});
+  else
+    conn->send(protocol::SubmitShotResult{req.id, step.status});
 }
 
 }  // namespace ghostball::server

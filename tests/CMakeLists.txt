@@ -101,10 +101,23 @@ target_compile_definitions(ghostball_xmlrpc_tests PRIVATE
 add_dependencies(ghostball_xmlrpc_tests ghostball-server ghostball-agent)
 catch_discover_tests(ghostball_xmlrpc_tests)
 
+# The hostile suite (issue 15): attacks on an in-process server over loopback (register bursts,
+# idle sockets, slowloris, wrong-password XML-RPC floods, non-reading pipeliners, big
+# tournaments) and its faults (a full disk on a real tmpfs, a read-only database).
+add_executable(ghostball_hostile_tests main.cpp server_hostile_test.cpp http_hostile_test.cpp
+  server_faults_test.cpp)
+target_include_directories(ghostball_hostile_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostball_hostile_tests PRIVATE ghostball_server ghostball_http
+  ghostball_xmlrpc_server ghostball_bot Catch2::Catch2 ghostball_warnings)
+target_compile_definitions(ghostball_hostile_tests PRIVATE
+  GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
+add_dependencies(ghostball_hostile_tests ghostball-server)
+catch_discover_tests(ghostball_hostile_tests PROPERTIES LABELS hostile)
+
 # catch_discover_tests splits a test name at ';' and Catch reads a leading '-' as a flag: such a
 # test becomes ctest entries that match no test case and "pass" without running anything.
 # (Catch 2's --list-test-names-only exits with the number of tests listed.)
-foreach(binary ghostball_tests ghostball_server_tests ghostball_xmlrpc_tests)
+foreach(binary ghostball_tests ghostball_server_tests ghostball_xmlrpc_tests ghostball_hostile_tests)
   add_test(NAME ${binary}_names_are_ctest_safe COMMAND sh -c
     "$<TARGET_FILE:${binary}> --list-test-names-only > ${binary}.names; test -s ${binary}.names && ! grep -nE ';|^-' ${binary}.names"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -110,3 +110,57 @@ TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][k
   CHECK(runAdmin({"results", "--db", db}) == 0);
   CHECK(runAdmin({"export-game", "--db", db, std::to_string(after.front().first)}) == 0);
 }
+
+// Issue 15's bar: ten kill -9s spread over a 40-game match lose no finished game and change
+// none, and the match completes with all 40.
+TEST_CASE("server: 10 kill -9s during a 40-game match lose 0 games", "[server][kill]") {
+  const std::string db = tempDb("kill10");
+  const int games = 40;
+  REQUIRE(runAdmin({"create-match", "--db", db, "--games", std::to_string(games), "--clock", "60",
+                    "--seed", "11", "q1", "q2"}) == 0);
+  const auto port = freePort();
+  pid_t pid = spawnServer(db, port);
+  REQUIRE(pid > 0);
+  IoThread io;
+  std::vector<std::shared_ptr<server::Bot>> bots;
+  for (const char* name : {"q1", "q2"}) {
+    server::BotOptions o;
+    o.port = std::to_string(port);
+    o.name = name;
+    o.seed = name[1] == '1' ? 3 : 4;
+    bots.push_back(server::Bot::create(io.io.get_executor(), o));
+    bots.back()->start();
+  }
+  std::vector<std::pair<std::int64_t, std::int64_t>> seen;  // every finished game ever seen
+  int kills = 0;
+  for (int k = 0; k < 10; ++k) {
+    // Each kill after a few more games (one in every four of the match), mid-game or not.
+    const auto want = static_cast<std::size_t>(std::min(games - 1, 3 * (k + 1)));
+    const auto until = std::chrono::steady_clock::now() + 60s;
+    while (finishedGames(db).size() < want && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(5ms);
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    REQUIRE(WIFSIGNALED(status));
+    ++kills;
+    const auto now = finishedGames(db);
+    for (const auto& g : seen) CHECK(std::find(now.begin(), now.end(), g) != now.end());
+    seen = now;
+    pid = spawnServer(db, port);
+    REQUIRE(pid > 0);
+  }
+  const auto until = std::chrono::steady_clock::now() + 180s;
+  while (std::chrono::steady_clock::now() < until && matchStatus(db) != "finished")
+    std::this_thread::sleep_for(20ms);
+  CHECK(kills == 10);
+  CHECK(matchStatus(db) == "finished");
+  const auto after = finishedGames(db);
+  CHECK(after.size() == static_cast<std::size_t>(games));
+  for (const auto& g : seen) CHECK(std::find(after.begin(), after.end(), g) != after.end());
+  for (auto& b : bots) b->stop();
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFEXITED(status));
+}

@@ -58,7 +58,8 @@ AgentClient::AgentClient(const asio::any_io_executor& io, std::unique_ptr<Player
       reconnect_timer_(conn_->executor()),
       deadline_timer_(conn_->executor()),
       retry_timer_(conn_->executor()),
-      backoff_(options_.backoff_base, options_.backoff_cap) {}
+      backoff_(options_.backoff_base, options_.backoff_cap),
+      error_backoff_(options_.error_backoff_base, options_.error_backoff_cap) {}
 
 AgentClient::~AgentClient() {
   worker_.join();
@@ -211,12 +212,10 @@ void AgentClient::poll() {
     if (!r) {
       if (self->connectionError(r.error())) return;  // the close handler reconnects
       spdlog::warn("get_shot failed: {}", protocol::describe(r.error()));
-      self->retry_timer_.expires_after(std::chrono::milliseconds(200));
-      self->retry_timer_.async_wait([self](const boost::system::error_code& ec) {
-        if (!ec) self->poll();
-      });
+      self->pollAfterError();
       return;
     }
+    self->error_backoff_.reset();
     if (!r->shot) {
       self->poll();
       return;
@@ -346,6 +345,15 @@ void AgentClient::onSubmitted(rules::GameShot shot,
         // Unknown whether it arrived: the next get_shot says (same state: resubmit).
         poll();
         return;
+      case ErrorCode::kInternalError:
+      case ErrorCode::kOverloaded:
+      case ErrorCode::kBusy:
+        // The server could not take it now; the state may still be pending. Ask again later
+        // (get_shot: the same state → the kept answer is resubmitted).
+        spdlog::warn("game {} state {}: submit_shot: {}; asking again later", job_->game_id,
+                     job_->state_id, protocol::describe(err));
+        pollAfterError();
+        return;
       case ErrorCode::kBadShotParams:
         if (!conceded) {
           spdlog::warn("game {}: shot refused ({}); conceding", job_->game_id, err.message);
@@ -361,6 +369,7 @@ void AgentClient::onSubmitted(rules::GameShot shot,
     finishJob();
     return;
   }
+  error_backoff_.reset();
   e.status = std::string(protocol::submitStatusName(r->status));
   emit(e);
   switch (r->status) {
@@ -387,6 +396,15 @@ void AgentClient::onSubmitted(rules::GameShot shot,
       finishJob();
       return;
   }
+}
+
+void AgentClient::pollAfterError() {
+  const auto delay = error_backoff_.next();
+  auto self = shared_from_this();
+  retry_timer_.expires_after(delay);
+  retry_timer_.async_wait([self](const boost::system::error_code& ec) {
+    if (!ec) self->poll();
+  });
 }
 
 void AgentClient::finishJob() {

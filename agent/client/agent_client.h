@@ -15,7 +15,10 @@
 // working on is still pending it carries on with it (or resubmits its answer). "Shot impossible,
 // resubmit" follows the RetryPolicy (the same shot up to 10 times, then a concession, as FastFiz's
 // client; or the player decides again). A refused shot (bad_shot_params)
-// is answered with a concession; stale or foreign states are dropped.
+// is answered with a concession; stale or foreign states are dropped. A server that answers
+// internal_error, overloaded or busy (a full disk, a flood) is asked again after a jittered,
+// exponentially growing pause (error_backoff_*), never at once; the answer is kept and
+// resubmitted if the state is still pending.
 #pragma once
 
 #include <chrono>
@@ -50,6 +53,8 @@ struct AgentClientOptions {
   int quit_after_games = 0;                     // stop after this many game_ended (0: never)
   std::chrono::milliseconds backoff_base{100};
   std::chrono::milliseconds backoff_cap{5'000};
+  std::chrono::milliseconds error_backoff_base{100};  // after internal_error / overloaded
+  std::chrono::milliseconds error_backoff_cap{5'000};
   protocol::ClientOptions connection;
 };
 
@@ -124,6 +129,7 @@ class AgentClient : public std::enable_shared_from_this<AgentClient> {
   void submit(rules::GameShot shot);
   void onSubmitted(rules::GameShot shot, protocol::Result<protocol::SubmitShotResult> r);
   void finishJob();
+  void pollAfterError();  // a pause from error_backoff_, then poll()
   void onNotice(const protocol::Message& m);
   void emit(const AgentEvent& e);
   void fatal(const std::string& message);
@@ -139,6 +145,7 @@ class AgentClient : public std::enable_shared_from_this<AgentClient> {
   boost::asio::steady_timer deadline_timer_;
   boost::asio::steady_timer retry_timer_;
   protocol::Backoff backoff_;
+  protocol::Backoff error_backoff_;
   EventHandler on_event_;
   StopHandler on_stop_;
   std::optional<Job> job_;

@@ -13,6 +13,7 @@
 
 #include "agent/client/xmlrpc_transport.h"
 #include "physics/noise.h"
+#include "protocol/client_connection.h"
 #include "protocol/xmlrpc_guard.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
@@ -26,7 +27,6 @@ using protocol::ErrorCode;
 using protocol::Result;
 
 constexpr std::size_t kMaxResponseBytes = 1u << 20;      // a get_shot answer is under 2 KiB
-constexpr std::chrono::milliseconds kErrorPause{1'000};  // after a fault or transport error
 
 // A call's answer: a value, or why there is none (a fault is reported as kBadResponse with the
 // fault's code and string).
@@ -61,6 +61,11 @@ struct XmlRpcAgent::Impl {
   const std::atomic<bool>* stop = nullptr;
   std::function<void(const AgentEvent&)> on_event;
   int agent_id = 0;
+  // After a fault or a transport error (the server failing, overloaded or away): a jittered
+  // pause growing to 5 s, so agents do not hammer a server in trouble in step.
+  protocol::Backoff errors{std::chrono::milliseconds(250), std::chrono::milliseconds(5'000)};
+
+  void pauseAfterError() { pause(errors.next()); }
 
   bool stopped() const {
     return stop->load() || (!o.stop_file.empty() && std::filesystem::exists(o.stop_file));
@@ -161,7 +166,7 @@ struct XmlRpcAgent::Impl {
       e.conceded = shot.decision == rules::Decision::kConcede;
       if (!r) {
         spdlog::warn("submit_shot: {}", protocol::describe(r.error()));
-        pause(kErrorPause);
+        pauseAfterError();
         return true;
       }
       if (r.value().type() != xmlrpc_c::value::TYPE_BOOLEAN) {
@@ -211,7 +216,7 @@ struct XmlRpcAgent::Impl {
       auto r = call("get_shot", p);
       if (!r) {
         spdlog::warn("get_shot: {}", protocol::describe(r.error()));
-        pause(kErrorPause);
+        pauseAfterError();
         continue;
       }
       if (r.value().type() == xmlrpc_c::value::TYPE_STRING) {
@@ -221,19 +226,23 @@ struct XmlRpcAgent::Impl {
           return 3;
         }
         spdlog::warn("get_shot: {}", msg);
-        pause(kErrorPause);
+        pauseAfterError();
         continue;
       }
       if (r.value().type() != xmlrpc_c::value::TYPE_STRUCT) {
         spdlog::warn("get_shot: an answer of the wrong type");
-        pause(kErrorPause);
+        pauseAfterError();
         continue;
       }
+      errors.reset();
       const std::map<std::string, xmlrpc_c::value> s = xmlrpc_c::value_struct(r.value());
       const auto available = member(s, "shot_available", xmlrpc_c::value::TYPE_BOOLEAN);
       if (!available || !xmlrpc_c::value_boolean(*available)) {
         if (!available) spdlog::warn("get_shot: no boolean shot_available");
-        pause(available ? o.idle_sleep : kErrorPause);
+        if (available)
+          pause(o.idle_sleep);
+        else
+          pauseAfterError();
         continue;
       }
       const auto game = member(s, "gameid", xmlrpc_c::value::TYPE_INT);
@@ -241,14 +250,14 @@ struct XmlRpcAgent::Impl {
       const auto info = member(s, "state_info", xmlrpc_c::value::TYPE_STRING);
       if (!game || !state_id || !info) {
         spdlog::warn("get_shot: a shot without gameid, stateid or state_info");
-        pause(kErrorPause);
+        pauseAfterError();
         continue;
       }
       auto state = rules::parseGameState(std::string(xmlrpc_c::value_string(*info)));
       if (!state || rules::isTerminal(state.value())) {
         spdlog::warn("get_shot: unusable state_info '{}'",
                      protocol::truncateUtf8(std::string(xmlrpc_c::value_string(*info)), 80));
-        pause(kErrorPause);
+        pauseAfterError();
         continue;
       }
       // noise_info is optional for FastFiz's client; without it the agent plans noiselessly.

@@ -13,11 +13,14 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <nlohmann/json.hpp>
+
+#include "protocol/connection_limits.h"
 
 namespace ghostball::server::http {
 
@@ -105,6 +108,7 @@ struct HttpServer::Impl {
 
   std::mutex mu;  // sessions, started, stopped
   std::vector<std::weak_ptr<Session>> sessions;
+  std::shared_ptr<protocol::ConnectionLimits> limits;
   bool started = false;
   bool stopped = false;
   std::atomic<bool> stopping{false};
@@ -114,11 +118,14 @@ struct HttpServer::Impl {
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work;
   std::unique_ptr<tcp::acceptor> acceptor;
+  std::unique_ptr<asio::steady_timer> retry_timer;
   std::unique_ptr<asio::thread_pool> pool;
   std::thread io_thread;
 
   void doAccept();
-  std::size_t track(const std::shared_ptr<Session>& s);  // live sessions, `s` included
+  void accept(tcp::socket socket);
+  void track(const std::shared_ptr<Session>& s);
+  bool evictSlowest();  // frees the place of the longest wait for a request head
   const Handler* find(std::string_view path) const;
 };
 
@@ -130,20 +137,43 @@ bool isParseError(const beast::error_code& ec) {
 
 // One connection: read a request, hand it to the handler pool, write the answer, repeat while
 // keep-alive holds. Everything here runs on the connection's strand.
+using SteadyClock = std::chrono::steady_clock;
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, HttpServer::Impl& server)
-      : stream_(std::move(socket)), server_(server) {}
+  Session(tcp::socket socket, HttpServer::Impl& server, std::string remote,
+          std::unique_ptr<protocol::ConnectionLimits::Slot> slot)
+      : stream_(std::move(socket)),
+        server_(server),
+        remote_(std::move(remote)),
+        slot_(std::move(slot)) {}
 
-  // `refuse`: the server is at max_connections; answer 503 without reading and close.
-  void start(bool refuse) {
-    asio::dispatch(stream_.get_executor(), [self = shared_from_this(), refuse] {
-      if (refuse) {
+  // Without a slot (over the caps): answer 503 without reading and close.
+  void start() {
+    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] {
+      if (!self->holdsSlot()) {
         self->reply(Response::jsonError(503, "too many connections"), 11, false);
       } else {
         self->doRead();
       }
     });
+  }
+
+  bool holdsSlot() {
+    std::lock_guard lock(slot_mu_);
+    return slot_ != nullptr;
+  }
+  // Since when this connection has waited for a request head (0: it is not waiting).
+  std::int64_t headWaitSince() const { return head_wait_since_.load(); }
+
+  // From any thread: gives the connection's place back now (for a newcomer) and closes it.
+  void evict() {
+    {
+      std::lock_guard lock(slot_mu_);
+      slot_.reset();
+    }
+    head_wait_since_.store(0);
+    close();
   }
 
   // From any thread: closes the socket; pending operations finish with an error.
@@ -161,8 +191,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_.emplace();
     parser_->body_limit(server_.options.max_body_bytes);
     parser_->header_limit(static_cast<std::uint32_t>(server_.options.max_header_bytes));
-    stream_.expires_after(served_ == 0 ? server_.options.read_timeout
+    stream_.expires_after(served_ == 0 ? server_.options.header_timeout
                                        : server_.options.idle_timeout);
+    head_wait_since_.store(SteadyClock::now().time_since_epoch().count());
     // The head first: a client that sent "Expect: 100-continue" (libcurl, for bodies over
     // 1 KiB) waits for "100 Continue" before it sends the body.
     bhttp::async_read_header(
@@ -171,7 +202,9 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void onHeader(beast::error_code ec) {
+    head_wait_since_.store(0);
     if (ec) return onRead(ec);
+    stream_.expires_after(server_.options.read_timeout);
     if (beast::iequals(parser_->get()[bhttp::field::expect], "100-continue")) {
       auto cont = std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_,
                                                                        parser_->get().version());
@@ -221,6 +254,7 @@ class Session : public std::enable_shared_from_this<Session> {
       request->headers[name] = std::string(field.value());
     }
     request->body = std::move(req.body());
+    request->remote = remote_;
     const unsigned version = req.version();
     const bool keep_alive = req.keep_alive();
     const bool head = req.method() == bhttp::verb::head;
@@ -293,27 +327,68 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
   HttpServer::Impl& server_;
   std::uint64_t served_ = 0;
+  std::string remote_;
+  std::mutex slot_mu_;
+  std::unique_ptr<protocol::ConnectionLimits::Slot> slot_;
+  std::atomic<std::int64_t> head_wait_since_{0};
 };
 
 }  // namespace
 
-std::size_t HttpServer::Impl::track(const std::shared_ptr<Session>& s) {
+void HttpServer::Impl::track(const std::shared_ptr<Session>& s) {
   std::lock_guard lock(mu);
   std::erase_if(sessions, [](const std::weak_ptr<Session>& w) { return w.expired(); });
   sessions.push_back(s);
-  return sessions.size();
+}
+
+bool HttpServer::Impl::evictSlowest() {
+  std::shared_ptr<Session> victim;
+  {
+    std::lock_guard lock(mu);
+    std::int64_t oldest = 0;
+    for (const auto& w : sessions) {
+      auto s = w.lock();
+      if (!s) continue;
+      const std::int64_t since = s->headWaitSince();
+      if (since != 0 && (victim == nullptr || since < oldest) && s->holdsSlot()) {
+        victim = s;
+        oldest = since;
+      }
+    }
+  }
+  if (!victim) return false;
+  victim->evict();
+  return true;
+}
+
+void HttpServer::Impl::accept(tcp::socket socket) {
+  beast::error_code ec;
+  const auto ep = socket.remote_endpoint(ec);
+  const std::string remote = ec ? std::string("?") : ep.address().to_string();
+  protocol::ConnectionLimits::Verdict why{};
+  auto slot = limits->admit(remote, &why);
+  if (!slot && why == protocol::ConnectionLimits::Verdict::kTotalFull && evictSlowest())
+    slot = limits->admit(remote, &why);
+  if (!slot) spdlog::warn("http: refused a connection from {} (connection caps)", remote);
+  auto s = std::make_shared<Session>(std::move(socket), *this, remote, std::move(slot));
+  track(s);
+  s->start();
 }
 
 void HttpServer::Impl::doAccept() {
   acceptor->async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
     if (stopping.load() || !acceptor->is_open()) return;
     if (!ec) {
-      auto s = std::make_shared<Session>(std::move(socket), *this);
-      s->start(track(s) > options.max_connections);
-    } else {
-      spdlog::warn("http: accept failed: {}", ec.message());
+      accept(std::move(socket));
+      doAccept();
+      return;
     }
-    doAccept();
+    // EMFILE and the like: back off briefly instead of spinning on the error.
+    spdlog::warn("http: accept failed: {}", ec.message());
+    retry_timer->expires_after(std::chrono::milliseconds(50));
+    retry_timer->async_wait([this](beast::error_code e) {
+      if (!e && !stopping.load()) doAccept();
+    });
   });
 }
 
@@ -367,7 +442,10 @@ std::optional<std::string> HttpServer::start() {
            ": " + ec.message();
   }
   m.acceptor = std::move(acceptor);
+  m.retry_timer = std::make_unique<asio::steady_timer>(m.io);
   m.port = m.acceptor->local_endpoint().port();
+  m.limits = protocol::ConnectionLimits::create(
+      {m.options.max_connections_per_address, m.options.max_connections});
   m.pool = std::make_unique<asio::thread_pool>(std::max(1, m.options.handler_threads));
   m.work.emplace(m.io.get_executor());
   m.doAccept();
@@ -387,6 +465,7 @@ void HttpServer::stop() {
   asio::post(m.io, [&m] {
     beast::error_code ec;
     m.acceptor->close(ec);
+    m.retry_timer->cancel();
   });
   {
     std::lock_guard lock(m.mu);

@@ -6,11 +6,15 @@
 // on the database or run a simulation; its response is written back on the connection's strand.
 //
 // Limits, so nothing a client sends can hurt the process:
-//  * the request head must arrive within read_timeout (and the body with it); an idle keep-alive
-//    connection is closed after idle_timeout; each response must be written within
-//    write_timeout — a client that stops reading (or vanishes) just loses its connection;
+//  * a connection's first request head must arrive within header_timeout, its body within
+//    read_timeout after the head; an idle keep-alive connection is closed after idle_timeout;
+//    each response must be written within write_timeout — a client that stops reading (or
+//    vanishes) just loses its connection;
 //  * request heads are capped at max_header_bytes (431) and bodies at max_body_bytes (413);
-//  * at most max_connections are served at once; one more gets 503 and is closed;
+//  * at most max_connections_per_address from one address (one more gets 503 and is closed) and
+//    max_connections in all. At the total cap a new connection evicts the one that has waited
+//    longest for a complete request head (slowloris holds connections that way), and only
+//    when no connection is waiting for a head is the new one answered 503;
 //  * a handler that throws answers 500 with a JSON error; no route answers 404 JSON.
 #pragma once
 
@@ -35,6 +39,7 @@ struct Request {
   std::string query;   // after '?', "" if none
   std::string body;
   std::map<std::string, std::string> headers;  // names lower-cased; repeated names: last wins
+  std::string remote;                          // the client's address ("127.0.0.1")
 
   // The value of `name` in the query string (percent-decoded), nullopt if absent.
   std::optional<std::string> queryParam(std::string_view name) const;
@@ -60,11 +65,13 @@ struct HttpOptions {
   std::uint16_t port = 0;             // 0: any free port (see HttpServer::port())
   std::size_t max_body_bytes = 1u << 20;
   std::size_t max_header_bytes = 16u << 10;
-  std::chrono::milliseconds read_timeout{15'000};   // a whole request, from its first byte
+  std::chrono::milliseconds header_timeout{5'000};  // the first request head, from connect
+  std::chrono::milliseconds read_timeout{15'000};   // a request body, after its head
   std::chrono::milliseconds idle_timeout{60'000};   // between keep-alive requests
   std::chrono::milliseconds write_timeout{15'000};  // a whole response
   int handler_threads = 2;
-  std::size_t max_connections = 256;      // beyond this a new connection is answered 503 and closed
+  std::size_t max_connections = 256;           // in all; see above (eviction)
+  std::size_t max_connections_per_address = 32;  // beyond this one address gets 503
   std::string server_name = "ghostball";  // the Server header
 };
 

@@ -4,7 +4,8 @@
 // (server_backend.h) runs them through the reference server's own request handling.
 //
 // XML-RPC is stateless: every get_shot and submit_shot carries the agent id and password, so
-// the backend authenticates each call (kBadPassword when they do not match).
+// the backend authenticates each call (kBadPassword when they do not match). `remote` is the
+// caller's address (the HTTP client's), which failed logins back off by.
 #pragma once
 
 #include <cstdint>
@@ -21,13 +22,15 @@ class AgentBackend {
 
   // FastFiz register_agent: creates the agent (name, config) or checks its password.
   virtual protocol::Result<protocol::RegisterAgentResult> registerAgent(
-      const protocol::RegisterAgent& request) = 0;
+      const protocol::RegisterAgent& request, const std::string& remote) = 0;
   // FastFiz get_shot: the agent's pending state, if any (answers at once; no long poll).
   virtual protocol::Result<protocol::GetShotResult> getShot(std::int64_t agent_id,
-                                                            const std::string& password) = 0;
+                                                            const std::string& password,
+                                                            const std::string& remote) = 0;
   // FastFiz submit_shot.
   virtual protocol::Result<protocol::SubmitShotResult> submitShot(
-      std::int64_t agent_id, const std::string& password, const protocol::SubmitShot& request) = 0;
+      std::int64_t agent_id, const std::string& password, const protocol::SubmitShot& request,
+      const std::string& remote) = 0;
 };
 
 }  // namespace ghostball::server::xmlrpc

@@ -13,7 +13,7 @@ http::Handler apiPlHandler(const XmlRpcApi& api) {
       return r;
     }
     r.content_type = "text/xml";
-    r.body = api.handle(req.body);
+    r.body = api.handle(req.body, req.remote);
     return r;
   };
 }

@@ -35,7 +35,7 @@ ServerBackend::~ServerBackend() {
   agents_.clear();
 }
 
-std::shared_ptr<ServerBackend::Channel> ServerBackend::open() {
+std::shared_ptr<ServerBackend::Channel> ServerBackend::open(const std::string& remote) {
   auto c = std::make_shared<Channel>();
   std::weak_ptr<Channel> weak = c;
   c->conn = server_.connectLocal([weak](const Message& m) {
@@ -47,7 +47,7 @@ std::shared_ptr<ServerBackend::Channel> ServerBackend::open() {
     if (!id || *id != ch->waiting_for) return;
     ch->reply = m;
     ch->cv.notify_all();
-  });
+  }, remote);
   return c;
 }
 
@@ -83,8 +83,8 @@ ServerBackend::Digest ServerBackend::digest(const std::string& password) const {
 }
 
 Result<protocol::RegisterAgentResult> ServerBackend::registerAgent(
-    const protocol::RegisterAgent& request) {
-  auto c = open();
+    const protocol::RegisterAgent& request, const std::string& remote) {
+  auto c = open(remote);
   auto r = call(*c, request);
   if (!r) return r.error();
   const auto* ok = std::get_if<protocol::RegisterAgentResult>(&r.value());
@@ -95,7 +95,7 @@ Result<protocol::RegisterAgentResult> ServerBackend::registerAgent(
 }
 
 Result<std::shared_ptr<ServerBackend::Channel>> ServerBackend::channelFor(
-    std::int64_t agent_id, const std::string& password) {
+    std::int64_t agent_id, const std::string& password, const std::string& remote) {
   const Digest d = digest(password);
   {
     std::lock_guard<std::mutex> lock(mu_);
@@ -104,18 +104,13 @@ Result<std::shared_ptr<ServerBackend::Channel>> ServerBackend::channelFor(
       return it->second.channel;
   }
   // Not seen with this password: check it against the stored hash by logging in again.
-  auto list = server_.admin("list_agents", nlohmann::json::object());
-  if (!list) return list.error();
-  const nlohmann::json* found = nullptr;
-  for (const auto& a : list.value())
-    if (a.at("agent_id").get<std::int64_t>() == agent_id) found = &a;
-  if (!found) return Error{ErrorCode::kBadPassword, "Bad password"};
+  const auto identity = server_.agentIdentity(agent_id);
+  if (!identity || password.empty()) return Error{ErrorCode::kBadPassword, "Bad password"};
   protocol::RegisterAgent login;
-  login.name = found->at("name").get<std::string>();
-  login.config = found->at("config").get<std::string>();
+  login.name = identity->first;
+  login.config = identity->second;
   login.password = password;
-  if (login.password.empty()) return Error{ErrorCode::kBadPassword, "Bad password"};
-  auto c = open();
+  auto c = open(remote);
   auto r = call(*c, login);
   if (!r) return r.error();
   const auto* ok = std::get_if<protocol::RegisterAgentResult>(&r.value());
@@ -126,8 +121,9 @@ Result<std::shared_ptr<ServerBackend::Channel>> ServerBackend::channelFor(
 }
 
 Result<protocol::GetShotResult> ServerBackend::getShot(std::int64_t agent_id,
-                                                       const std::string& password) {
-  auto c = channelFor(agent_id, password);
+                                                       const std::string& password,
+                                                       const std::string& remote) {
+  auto c = channelFor(agent_id, password, remote);
   if (!c) return c.error();
   auto r = call(*c.value(), protocol::GetShot{0, 0});
   if (!r) return r.error();
@@ -137,8 +133,9 @@ Result<protocol::GetShotResult> ServerBackend::getShot(std::int64_t agent_id,
 
 Result<protocol::SubmitShotResult> ServerBackend::submitShot(std::int64_t agent_id,
                                                              const std::string& password,
-                                                             const protocol::SubmitShot& request) {
-  auto c = channelFor(agent_id, password);
+                                                             const protocol::SubmitShot& request,
+                                                             const std::string& remote) {
+  auto c = channelFor(agent_id, password, remote);
   if (!c) return c.error();
   auto r = call(*c.value(), request);
   if (!r) return r.error();

@@ -4,8 +4,11 @@
 //
 // Authentication: an agent that registered or authenticated once keeps a local connection bound
 // to its id, with a keyed BLAKE2b digest of the password it used; later calls whose password has
-// the same digest reuse it. Any other password is checked by registering (agent name, config) on a
-// fresh connection, i.e. against the stored Argon2 hash; an unknown agent id is "Bad password".
+// the same digest reuse it, so no call of an authenticated (id, password) runs Argon2. Any other
+// password is checked by registering (agent name, config) on a fresh connection from the
+// caller's address, i.e. through the server's login guard (its backoff per address and per
+// agent, its bounded hashing pool) against the stored Argon2 hash; a wrong password leaves the
+// cached login as it was. An unknown agent id is "Bad password" without any hashing.
 #pragma once
 
 #include <array>
@@ -29,12 +32,14 @@ class ServerBackend : public AgentBackend {
   ~ServerBackend() override;
 
   protocol::Result<protocol::RegisterAgentResult> registerAgent(
-      const protocol::RegisterAgent& request) override;
+      const protocol::RegisterAgent& request, const std::string& remote) override;
   protocol::Result<protocol::GetShotResult> getShot(std::int64_t agent_id,
-                                                    const std::string& password) override;
-  protocol::Result<protocol::SubmitShotResult> submitShot(
-      std::int64_t agent_id, const std::string& password,
-      const protocol::SubmitShot& request) override;
+                                                    const std::string& password,
+                                                    const std::string& remote) override;
+  protocol::Result<protocol::SubmitShotResult> submitShot(std::int64_t agent_id,
+                                                          const std::string& password,
+                                                          const protocol::SubmitShot& request,
+                                                          const std::string& remote) override;
 
  private:
   using Digest = std::array<unsigned char, 32>;
@@ -44,11 +49,12 @@ class ServerBackend : public AgentBackend {
     Digest digest{};
   };
 
-  std::shared_ptr<Channel> open();
+  std::shared_ptr<Channel> open(const std::string& remote);
   protocol::Result<protocol::Message> call(Channel& c, protocol::Message request);
   // The agent's channel for this password, authenticating when needed.
   protocol::Result<std::shared_ptr<Channel>> channelFor(std::int64_t agent_id,
-                                                        const std::string& password);
+                                                        const std::string& password,
+                                                        const std::string& remote);
   Digest digest(const std::string& password) const;
 
   Server& server_;

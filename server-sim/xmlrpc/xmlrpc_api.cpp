@@ -127,7 +127,8 @@ xmlrpc_c::value errorValue(const protocol::Error& e) {
   }
 }
 
-xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& list) {
+xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& list,
+                          const std::string& remote) {
   const Params p("register_agent", list, "ssss");
   protocol::RegisterAgent req;
   req.name = p.str(0);
@@ -139,7 +140,7 @@ xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& 
   else
     req.owner = p.str(3);
   if (auto e = protocol::validate(req)) throw Fault{kFaultBadParams, protocol::describe(*e)};
-  auto r = backend.registerAgent(req);
+  auto r = backend.registerAgent(req, remote);
   if (!r) {
     if (r.error().code == ErrorCode::kBadPassword) return errorValue(r.error());
     throw Fault{kFaultServer, protocol::describe(r.error())};
@@ -147,11 +148,12 @@ xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& 
   return xmlrpc_c::value_int(toWireInt(r->agent_id, "agent id"));
 }
 
-xmlrpc_c::value getShot(AgentBackend& backend, const xmlrpc_c::paramList& list) {
+xmlrpc_c::value getShot(AgentBackend& backend, const xmlrpc_c::paramList& list,
+                          const std::string& remote) {
   const Params p("get_shot", list, "is");
   const int agent = p.integer(0);
   const std::string password = p.str(1);
-  auto r = backend.getShot(agent, password);
+  auto r = backend.getShot(agent, password, remote);
   if (!r) return errorValue(r.error());
   std::map<std::string, xmlrpc_c::value> s;
   s["shot_available"] = xmlrpc_c::value_boolean(r->shot.has_value());
@@ -171,7 +173,8 @@ xmlrpc_c::value getShot(AgentBackend& backend, const xmlrpc_c::paramList& list) 
   return xmlrpc_c::value_struct(s);
 }
 
-xmlrpc_c::value submitShot(AgentBackend& backend, const xmlrpc_c::paramList& list) {
+xmlrpc_c::value submitShot(AgentBackend& backend, const xmlrpc_c::paramList& list,
+                          const std::string& remote) {
   const Params p("submit_shot", list, "iisidddddddiiid");
   protocol::SubmitShot req;
   req.game_id = p.integer(0);
@@ -196,7 +199,7 @@ xmlrpc_c::value submitShot(AgentBackend& backend, const xmlrpc_c::paramList& lis
   req.shot.pocket = static_cast<physics::Pocket>(pocket);
   req.shot.decision = static_cast<rules::Decision>(decision);
   if (protocol::validate(req)) return xmlrpc_c::value_string(std::string(kBadShotInfo));
-  auto r = backend.submitShot(agent, password, req);
+  auto r = backend.submitShot(agent, password, req, remote);
   if (!r) return errorValue(r.error());
   // A loss on time is still an accepted submission: the game is over and get_shot says so.
   return xmlrpc_c::value_boolean(r->status != protocol::SubmitStatus::kShotImpossibleResubmit);
@@ -217,7 +220,7 @@ std::string faultResponse(int code, const std::string& message) {
   }
 }
 
-std::string XmlRpcApi::handle(std::string_view body) const {
+std::string XmlRpcApi::handle(std::string_view body, const std::string& remote) const {
   if (body.size() > kMaxBodyBytes)
     return faultResponse(kFaultParse, "call of " + std::to_string(body.size()) +
                                           " bytes is over the limit of " +
@@ -234,11 +237,11 @@ std::string XmlRpcApi::handle(std::string_view body) const {
   try {
     xmlrpc_c::value result;
     if (method == "register_agent")
-      result = registerAgent(backend_, params);
+      result = registerAgent(backend_, params, remote);
     else if (method == "get_shot")
-      result = getShot(backend_, params);
+      result = getShot(backend_, params, remote);
     else if (method == "submit_shot")
-      result = submitShot(backend_, params);
+      result = submitShot(backend_, params, remote);
     else
       throw Fault{kFaultNoMethod, "no method '" + protocol::truncateUtf8(method, 64) +
                                       "' (register_agent, get_shot, submit_shot)"};

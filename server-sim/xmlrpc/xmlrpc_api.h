@@ -51,8 +51,9 @@ class XmlRpcApi {
  public:
   explicit XmlRpcApi(AgentBackend& backend) : backend_(backend) {}
 
-  // The response body for a call body. Never throws; thread-safe when the backend is.
-  std::string handle(std::string_view body) const;
+  // The response body for a call body from `remote` (the caller's address). Never throws;
+  // thread-safe when the backend is.
+  std::string handle(std::string_view body, const std::string& remote = "local") const;
 
  private:
   AgentBackend& backend_;

@@ -101,7 +101,9 @@ void Bot::connect() {
         if (!r) {
           std::lock_guard<std::mutex> lock(self->mu_);
           self->stats_.errors++;
-          self->stopped_ = true;  // a wrong password does not get better by retrying
+          // A wrong password does not get better by retrying; anything else (overloaded: the
+          // server's login guard) may: the close handler reconnects with backoff.
+          if (r.error().code == ErrorCode::kBadPassword) self->stopped_ = true;
           self->conn_->close();
           return;
         }
