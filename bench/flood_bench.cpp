@@ -1,7 +1,7 @@
 // flood_bench: the bar of issue 15 — a legitimate 5-game match under each flood takes at most
 // 2x its time alone. A benchmark, not a test: it measures and prints, over real loopback TCP.
 //
-//   build/release/bench/flood_bench [games=5] [repeats=3]
+//   build/release/bench/flood_bench [games=5] [repeats=3] [only=substring of a flood's name]
 //
 // One in-process Server (2 game workers, the real Argon2 cost) with its HTTP port and /api.pl.
 // The legitimate match is random vs random (tests/support Bot, the harshest case: no thinking
@@ -105,9 +105,9 @@ struct Rig {
       bots.push_back(Bot::create(io.io.get_executor(), o));
       bots.back()->start();
     }
+    // The end as the agents see it (both told of every game's end), not through admin.
     for (;;) {
-      auto s = server->admin("match_status", json{{"match_id", id}});
-      if (s && s.value()["status"] == "finished") break;
+      if (bots[0]->stats().games_ended >= games && bots[1]->stats().games_ended >= games) break;
       if (secondsSince(t0) > 600) {
         std::fprintf(stderr, "match %lld did not finish\n", static_cast<long long>(id));
         std::exit(1);
@@ -115,13 +115,21 @@ struct Rig {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     const double s = secondsSince(t0);
+    if (std::getenv("FLOOD_DEBUG")) {
+      auto st = bots[0]->stats();
+      std::sort(st.turn_us.begin(), st.turn_us.end());
+      std::fprintf(stderr, "  turns %zu, median %.0f us, max %.0f us, connects %d, errors %d\n",
+                   st.turn_us.size(), st.turn_us.empty() ? 0.0 : st.turn_us[st.turn_us.size() / 2],
+                   st.turn_us.empty() ? 0.0 : st.turn_us.back(), st.connects, st.errors);
+    }
     for (auto& bot : bots) bot->stop();
     return s;
   }
 };
 
 std::string hello() {
-  return R"({"type":"hello","id":1,"protocol":"ghostball","version":1})" "\n";
+  return R"({"type":"hello","id":1,"protocol":"ghostball","version":1})"
+         "\n";
 }
 
 std::string xmlGetShot(std::int64_t id, const std::string& pw) {
@@ -134,36 +142,40 @@ std::string xmlGetShot(std::int64_t id, const std::string& pw) {
 // The floods: each runs in its threads until g_stop.
 using Flood = std::function<void(Rig&, std::vector<std::thread>&)>;
 
+// The issue's burst (300 wrong passwords for one agent in 22 KB), on a fresh connection every
+// 100 ms: ~3000 bad logins a second.
 void badRegisters(Rig& rig, std::vector<std::thread>& t) {
-  for (int c = 0; c < 4; ++c)
-    t.emplace_back([&rig, c] {
-      for (int round = 0; !g_stop.load(); ++round) {
-        const int fd = connectFrom("127.0.0.2", rig.server->port(), std::chrono::seconds(2));
-        if (fd < 0) continue;
-        std::string burst = hello();
-        for (int i = 0; i < 75; ++i)  // 300 per round over the four threads (~22 KB)
-          burst += json{{"type", "register_agent"},
-                        {"id", 10 + i},
-                        {"name", "victim"},
-                        {"password", std::string("guess") += std::to_string(round * 1000 + i)},
-                        {"owner", "x"},
-                        {"config", ""}}
-                       .dump() +
-                   "\n";
-        sendAll(fd, burst);
-        for (int i = 0; i < 76 && !g_stop.load(); ++i)
-          if (readLine(fd).empty()) break;
-        ::close(fd);
-      }
-    });
+  t.emplace_back([&rig] {
+    for (int round = 0; !g_stop.load(); ++round) {
+      const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+      const int fd = connectFrom("127.0.0.2", rig.server->port(), std::chrono::seconds(2));
+      if (fd < 0) continue;
+      std::string burst = hello();
+      for (int i = 0; i < 300; ++i)
+        burst += json{{"type", "register_agent"},
+                      {"id", 10 + i},
+                      {"name", "victim"},
+                      {"password", std::string("guess") += std::to_string(round * 1000 + i)},
+                      {"owner", "x"},
+                      {"config", ""}}
+                     .dump() +
+                 "\n";
+      sendAll(fd, burst);
+      for (int i = 0; i < 301 && !g_stop.load(); ++i)
+        if (readLine(fd).empty()) break;
+      ::close(fd);
+      std::this_thread::sleep_until(next);
+    }
+  });
 }
 
 void xmlrpcWrongPasswords(Rig& rig, std::vector<std::thread>& t) {
   for (int c = 0; c < 8; ++c)
     t.emplace_back([&rig, c] {
       for (int i = 0; !g_stop.load(); ++i)
-        httpPost("127.0.0.2", rig.web->port(), "/api.pl",
-                 xmlGetShot(rig.victim_id, std::string("wrong") += std::to_string(c * 1000000 + i)));
+        httpPost(
+            "127.0.0.2", rig.web->port(), "/api.pl",
+            xmlGetShot(rig.victim_id, std::string("wrong") += std::to_string(c * 1000000 + i)));
     });
 }
 
@@ -228,21 +240,23 @@ void bigTournament(Rig& rig, std::vector<std::thread>& t) {
   });
 }
 
+// The requests are built once: the attackers' own CPU (in this process, on the same cores) must
+// not be what slows the match.
 void exportPipeliners(Rig& rig, std::vector<std::thread>& t) {
+  auto lines = std::make_shared<std::string>(hello());
+  for (int i = 0; i < 2000; ++i)
+    *lines += json{{"type", "admin"},
+                   {"id", 100 + i},
+                   {"command", "export_game"},
+                   {"args", {{"game_id", 1}}}}
+                  .dump() +
+              "\n";
   for (int c = 0; c < 20; ++c)
-    t.emplace_back([&rig] {
+    t.emplace_back([&rig, lines] {
       while (!g_stop.load()) {
         const int fd = connectFrom("127.0.0.2", rig.server->port(), std::chrono::seconds(1));
         if (fd < 0) continue;
-        std::string lines = hello();
-        for (int i = 0; i < 2000; ++i)
-          lines += json{{"type", "admin"},
-                        {"id", 100 + i},
-                        {"command", "export_game"},
-                        {"args", {{"game_id", 1}}}}
-                       .dump() +
-                   "\n";
-        sendAll(fd, lines);  // never reads; the send times out once the server stops reading
+        sendAll(fd, *lines);  // never reads; the send times out once the server stops reading
         ::close(fd);
       }
     });
@@ -258,6 +272,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int games = argc > 1 ? std::atoi(argv[1]) : 5;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  const std::string only = argc > 3 ? argv[3] : "";
   spdlog::set_level(spdlog::level::off);
   Rig rig;
   rig.match(1);  // warm up, and game 1 exists for export_game
@@ -276,6 +291,7 @@ int main(int argc, char** argv) {
   };
   double worst = 0;
   for (const auto& [name, flood] : floods) {
+    if (!only.empty() && std::string(name).find(only) == std::string::npos) continue;
     g_stop = false;
     std::vector<std::thread> threads;
     flood(rig, threads);

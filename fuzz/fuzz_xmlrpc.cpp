@@ -26,8 +26,8 @@ namespace {
 // Deterministic answers that reach every branch of the translation back to XML-RPC.
 class StubBackend : public AgentBackend {
  public:
-  protocol::Result<protocol::RegisterAgentResult> registerAgent(
-      const protocol::RegisterAgent& r, const std::string&) override {
+  protocol::Result<protocol::RegisterAgentResult> registerAgent(const protocol::RegisterAgent& r,
+                                                                const std::string&) override {
     if (r.password == "bad")
       return protocol::Error{protocol::ErrorCode::kBadPassword, "Bad password"};
     return protocol::RegisterAgentResult{0, static_cast<std::int64_t>(r.name.size())};

@@ -150,7 +150,15 @@ void Session::onRead(const boost::system::error_code& ec, std::size_t n) {
 }
 
 bool Session::backpressured() const {
-  return options_.pause_reading_above > 0 && queued_bytes_ > options_.pause_reading_above;
+  return held_ ||
+         (options_.pause_reading_above > 0 && queued_bytes_ > options_.pause_reading_above);
+}
+
+void Session::holdReading(bool hold) {
+  asio::dispatch(socket_.get_executor(), [self = shared_from_this(), hold] {
+    self->held_ = hold;
+    if (!hold) self->resumeReading();
+  });
 }
 
 void Session::resumeReading() {

@@ -148,6 +148,11 @@ class Session : public std::enable_shared_from_this<Session> {
   // From the next received line on (a long poll may want longer). Thread-safe.
   void setReadTimeout(std::chrono::milliseconds timeout);
 
+  // Stops (true) or resumes (false) reading and handing on lines, as backpressure does, for a
+  // handler whose own queue for this peer is full (the server's requests in flight). Takes
+  // effect after the line being handled. Thread-safe.
+  void holdReading(bool hold);
+
   bool isOpen() const { return open_.load(std::memory_order_acquire); }
   std::uint64_t id() const { return id_; }               // process-unique, for logs
   const std::string& remote() const { return remote_; }  // "127.0.0.1:54321"
@@ -193,6 +198,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::size_t drained_bytes_ = 0;
   bool peer_eof_ = false;
   bool read_paused_ = false;  // backpressure: no read is outstanding
+  bool held_ = false;         // holdReading(true)
 
   std::chrono::milliseconds read_timeout_;
   std::chrono::steady_clock::time_point last_line_;  // the read deadline is last_line_ + timeout

@@ -242,8 +242,7 @@ std::optional<AgentLogin> GameStore::agentLogin(const std::string& name,
   return login;
 }
 
-std::optional<std::pair<std::string, std::string>> GameStore::agentIdentity(
-    std::int64_t agent_id) {
+std::optional<std::pair<std::string, std::string>> GameStore::agentIdentity(std::int64_t agent_id) {
   auto s = db_->prepare("SELECT name, config FROM agents WHERE id=?1");
   s.args(agent_id);
   if (!s.step()) return std::nullopt;

@@ -34,24 +34,43 @@ std::optional<std::chrono::milliseconds> LoginGuard::begin(const std::string& ad
   return std::nullopt;
 }
 
-void LoginGuard::fail(std::map<std::string, Backoff>& m, const std::string& key,
-                      std::chrono::milliseconds base, std::chrono::milliseconds cap,
-                      Clock::time_point now) {
-  Backoff& b = m[key];
-  // A failure long after the last window (twice the cap) starts the count again.
-  if (b.failures > 0 && now > b.until + 2 * cap) b.failures = 0;
-  const int doublings = std::min(b.failures, 30);
-  const auto window = std::min<std::chrono::milliseconds>(cap, base * (std::int64_t{1} << doublings));
+std::optional<std::chrono::milliseconds> LoginGuard::refusedFor(const std::string& address,
+                                                                const std::string& agent) {
+  const auto now = Clock::now();
+  std::lock_guard<std::mutex> lock(mu_);
+  auto until = now;
+  bool busy = false;
+  if (auto a = by_address_.find(address); a != by_address_.end()) {
+    until = std::max(until, a->second.until);
+    busy = a->second.checking >= options_.checks_per_address;
+  }
+  if (auto g = by_agent_.find(agent); g != by_agent_.end()) {
+    until = std::max(until, g->second.until);
+    busy = busy || g->second.checking > 0;
+  }
+  if (until > now) return std::chrono::ceil<std::chrono::milliseconds>(until - now);
+  if (busy) return std::chrono::milliseconds(0);
+  return std::nullopt;
+}
+
+void LoginGuard::fail(Backoff& b, int free_failures, std::chrono::milliseconds base,
+                      std::chrono::milliseconds cap, Clock::time_point now) {
+  // A failure long after the last one (twice the cap) starts the count again.
+  if (b.failures > 0 && now > b.last + 2 * cap) b.failures = 0;
+  b.last = now;
   ++b.failures;
-  b.until = now + window;
+  if (b.failures <= free_failures) return;
+  const int doublings = std::min(b.failures - free_failures - 1, 30);
+  b.until = now + std::min<std::chrono::milliseconds>(cap, base * (std::int64_t{1} << doublings));
 }
 
 void LoginGuard::failed(const std::string& address, const std::string& agent) {
   const auto now = Clock::now();
   std::lock_guard<std::mutex> lock(mu_);
   prune(now);
-  fail(by_address_, address, options_.address_base, options_.address_cap, now);
-  fail(by_agent_, agent, options_.agent_base, options_.agent_cap, now);
+  fail(by_address_[address], options_.address_free_failures, options_.address_base,
+       options_.address_cap, now);
+  fail(by_agent_[agent], 0, options_.agent_base, options_.agent_cap, now);
   done(by_address_[address].checking);
   done(by_agent_[agent].checking);
 }

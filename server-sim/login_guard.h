@@ -6,7 +6,9 @@
 //  * Failed logins back off, per remote address and per agent, exponentially with a cap: a
 //    login inside a backoff window is refused at once, without hashing. The per-agent window is
 //    short (an attacker can lock the real owner out for at most agent_cap at a time); the
-//    per-address window grows longer, so one address cannot keep an agent locked.
+//    per-address window grows longer, so one address cannot keep an agent locked; it starts
+//    after a few failures, so that one mistyped password does not hold up the other agents
+//    of a host.
 //  * One check at a time per agent and a few (checks_per_address) per address: a burst pipelined
 //    before the first failure is known would otherwise all pass the backoff test and queue.
 #pragma once
@@ -30,7 +32,8 @@ struct LoginGuardOptions {
   std::chrono::milliseconds agent_cap{2'000};
   std::chrono::milliseconds address_base{250};
   std::chrono::milliseconds address_cap{30'000};
-  int checks_per_address = 4;  // queued or running at once
+  int address_free_failures = 3;  // an address backs off from its 4th failure in a row on
+  int checks_per_address = 4;     // queued or running at once
 };
 
 class LoginGuard {
@@ -46,6 +49,9 @@ class LoginGuard {
   // check of theirs is under way).
   std::optional<std::chrono::milliseconds> begin(const std::string& address,
                                                  const std::string& agent);
+  // begin()'s refusal without starting a check (for a gateway's cheap early answer).
+  std::optional<std::chrono::milliseconds> refusedFor(const std::string& address,
+                                                      const std::string& agent);
   void failed(const std::string& address, const std::string& agent);
   void succeeded(const std::string& address, const std::string& agent);
   void abandoned(const std::string& address, const std::string& agent);  // no verdict
@@ -58,11 +64,12 @@ class LoginGuard {
  private:
   struct Backoff {
     int failures = 0;
-    Clock::time_point until{};
-    int checking = 0;  // checks queued or running
+    Clock::time_point until{};  // refused before this
+    Clock::time_point last{};   // the last failure
+    int checking = 0;           // checks queued or running
   };
-  static void fail(std::map<std::string, Backoff>& m, const std::string& key,
-                   std::chrono::milliseconds base, std::chrono::milliseconds cap, Clock::time_point now);
+  static void fail(Backoff& b, int free_failures, std::chrono::milliseconds base,
+                   std::chrono::milliseconds cap, Clock::time_point now);
   void prune(Clock::time_point now);
 
   const LoginGuardOptions options_;

@@ -306,8 +306,8 @@ void Server::applyEnd(std::int64_t game_id, const GameOver& over, EndPlan plan) 
     ++m.games_done;
     if (plan.next) {
       next = plan.next.get();
-      spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}",
-                   next->id, m.id, next->game_no + 1, m.games, next->player[0], next->player[1]);
+      spdlog::info("game {} start: match {} game {}/{}, agent {} breaks against agent {}", next->id,
+                   m.id, next->game_no + 1, m.games, next->player[0], next->player[1]);
       games_[next->id] = std::move(plan.next);
     }
     if (plan.match_finished) {

@@ -75,11 +75,11 @@ struct ServerOptions {
   protocol::SessionOptions session = serverSessionOptions();
   protocol::ConnectionCaps connections{};  // the JSON port's, per remote address and in total
   std::chrono::milliseconds register_deadline{10'000};  // hello + register_agent, from connect
-  int max_in_flight = 16;          // requests of one connection awaiting their answer
-  LoginGuardOptions login{};       // the password checks' pool and failed-login backoff
-  std::size_t admin_queue = 32;    // admin commands waiting for the admin thread
-  std::size_t pickup_batch = 16;   // scheduled matches started per db_poll tick
-  bool allow_admin = true;                               // accept admin requests on the protocol
+  int max_in_flight = 16;         // requests of one connection awaiting their answer
+  LoginGuardOptions login{};      // the password checks' pool and failed-login backoff
+  std::size_t admin_queue = 32;   // admin commands waiting for the admin thread
+  std::size_t pickup_batch = 16;  // scheduled matches started per db_poll tick
+  bool allow_admin = true;        // accept admin requests on the protocol
   std::chrono::milliseconds max_long_poll{60'000};       // the server's cap on wait_ms
   std::chrono::milliseconds unclaimed_grace{3'600'000};  // FastFiz's 1 h before "crashed"
   std::chrono::milliseconds db_poll{250};  // how often scheduled matches are picked up
@@ -106,11 +106,14 @@ class Server {
   // Administration (thread-safe, synchronous): create_match, create_tournament, results,
   // export_game, match_status, list_agents. The same commands the protocol's admin message runs,
   // on the admin thread with its own database connection, never holding the games' lock while
-  // it reads or bulk-inserts (overloaded when its queue is full).
+  // it reads or bulk-inserts. Queued even when clients' admin requests fill the queue.
   protocol::Result<nlohmann::json> admin(const std::string& command, const nlohmann::json& args);
 
   // An agent's (name, config), for the XML-RPC gateway's logins by id; nullopt: no such agent.
   std::optional<std::pair<std::string, std::string>> agentIdentity(std::int64_t agent_id);
+  // Whether a login of (name, config) from `address` would be refused now without a check
+  // (failed-login backoff; see login_guard.h). Lock-free of the games: a cheap early answer.
+  bool loginRefused(const std::string& address, const std::string& name, const std::string& config);
 
   // For tests: the number of games currently being played, and of finished matches.
   std::size_t activeGames();
@@ -188,9 +191,10 @@ class Server {
   protocol::Result<nlohmann::json> runAdmin(GameStore& store, const std::string& command,
                                             const nlohmann::json& args);
   // Queues `command` for the admin thread; `done` gets the answer there (overloaded at once if
-  // the queue is full, shutting_down if the server stops first).
+  // the queue is full, unless `trusted`: the in-process operator; shutting_down if the server
+  // stops first).
   void postAdmin(std::string command, nlohmann::json args,
-                 std::function<void(protocol::Result<nlohmann::json>)> done);
+                 std::function<void(protocol::Result<nlohmann::json>)> done, bool trusted = false);
   nlohmann::json adminCreateMatch(GameStore& store, const nlohmann::json& args);
   nlohmann::json adminCreateTournament(GameStore& store, const nlohmann::json& args);
   nlohmann::json adminResults(GameStore& store, const nlohmann::json& args);

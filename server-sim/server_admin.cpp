@@ -30,17 +30,19 @@ constexpr std::size_t kMaxTournamentAgents = 64;
 }  // namespace
 
 void Server::postAdmin(std::string command, json args,
-                       std::function<void(protocol::Result<json>)> done) {
+                       std::function<void(protocol::Result<json>)> done, bool trusted) {
   if (!admin_queue_ || stopping_.load()) {
     done(Error{ErrorCode::kShuttingDown, "server not running"});
     return;
   }
   auto shared_done = std::make_shared<std::function<void(protocol::Result<json>)>>(std::move(done));
-  const bool queued = admin_queue_->post(
-      [this, command = std::move(command), args = std::move(args), shared_done] {
-        (*shared_done)(runAdmin(*admin_store_, command, args));
-      },
-      [shared_done] { (*shared_done)(Error{ErrorCode::kShuttingDown, "server stopping"}); });
+  const bool queued =
+      admin_queue_->post([this, command = std::move(command), args = std::move(args),
+                          shared_done] { (*shared_done)(runAdmin(*admin_store_, command, args)); },
+                         [shared_done] {
+                           (*shared_done)(Error{ErrorCode::kShuttingDown, "server stopping"});
+                         },
+                         trusted);
   if (!queued)
     (*shared_done)(Error{ErrorCode::kOverloaded, "admin commands are queued to the limit; retry"});
 }
@@ -48,7 +50,8 @@ void Server::postAdmin(std::string command, json args,
 protocol::Result<json> Server::admin(const std::string& command, const json& args) {
   auto p = std::make_shared<std::promise<protocol::Result<json>>>();
   auto answer = p->get_future();
-  postAdmin(command, args, [p](protocol::Result<json> r) { p->set_value(std::move(r)); });
+  postAdmin(
+      command, args, [p](protocol::Result<json> r) { p->set_value(std::move(r)); }, true);
   return answer.get();
 }
 

@@ -47,8 +47,8 @@ class Server::ConnHandler : public protocol::SessionHandler,
     // An unregistered connection holds a place and a descriptor for nothing: it gets far less
     // time than the line timeout to say hello and register.
     if (server_.options_.register_deadline.count() > 0) {
-      register_timer_ = std::make_unique<asio::steady_timer>(s.executor(),
-                                                             server_.options_.register_deadline);
+      register_timer_ =
+          std::make_unique<asio::steady_timer>(s.executor(), server_.options_.register_deadline);
       register_timer_->async_wait([weak = weak_from_this()](const boost::system::error_code& e) {
         auto self = weak.lock();
         if (e || !self || self->agent_id_.load() != 0) return;
@@ -77,8 +77,13 @@ class Server::ConnHandler : public protocol::SessionHandler,
       return;
     }
     // Every request is answered exactly once, with its id (send() counts it down): a client may
-    // pipeline, but not make the server hold unbounded work for it.
-    if (in_flight_.fetch_add(1) >= server_.options_.max_in_flight) {
+    // pipeline, but not make the server hold unbounded work for it. At the cap the session stops
+    // reading (the next lines wait in the socket, unparsed) until an answer goes out; a line
+    // over the cap anyway (a gateway's) is refused.
+    const int before = in_flight_.fetch_add(1);
+    if (before + 1 >= server_.options_.max_in_flight)
+      if (auto s = session()) s->holdReading(true);
+    if (before >= server_.options_.max_in_flight) {
       reject(protocol::ErrorResponse{
           protocol::messageId(m),
           Error{ErrorCode::kOverloaded,
@@ -140,6 +145,8 @@ class Server::ConnHandler : public protocol::SessionHandler,
       int n = in_flight_.load();
       while (n > 0 && !in_flight_.compare_exchange_weak(n, n - 1)) {
       }
+      if (n == server_.options_.max_in_flight)
+        if (auto s = session_.lock()) s->holdReading(false);
     }
     sendUncounted(m);
   }

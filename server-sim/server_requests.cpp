@@ -16,15 +16,26 @@ namespace ghostball::server {
 // ---------------------------------------------------------------------------------------------
 // Requests
 
+namespace {
+std::string agentKey(const std::string& name, const std::string& config) {
+  return name + '\n' + config;
+}
+}  // namespace
+
+bool Server::loginRefused(const std::string& address, const std::string& name,
+                          const std::string& config) {
+  return login_ && login_->refusedFor(address, agentKey(name, config)).has_value();
+}
+
 void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
   // Refused without hashing while the address or the agent is backing off from a failure.
-  const std::string agent_key = req.name + '\n' + req.config;
+  const std::string agent_key = agentKey(req.name, req.config);
   if (const auto wait = login_->begin(conn->address_, agent_key)) {
     conn->reject(req.id, ErrorCode::kOverloaded,
-                 wait->count() == 0 ? std::string("a login of this agent or address is being "
-                                                  "checked; retry")
-                                    : "too many failed logins; retry in " +
-                                          std::to_string(wait->count()) + " ms");
+                 wait->count() == 0
+                     ? std::string("a login of this agent or address is being "
+                                   "checked; retry")
+                     : "too many failed logins; retry in " + std::to_string(wait->count()) + " ms");
     return;
   }
   const RequestId rid = req.id;

@@ -12,11 +12,14 @@ WorkQueue::~WorkQueue() {
   stop();
 }
 
-bool WorkQueue::post(std::function<void()> job, std::function<void()> dropped) {
+bool WorkQueue::post(std::function<void()> job, std::function<void()> dropped, bool over_cap) {
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (stopping_ || queue_.size() >= max_queued_) return false;
-    queue_.push_back(Job{std::move(job), std::move(dropped)});
+    if (stopping_ || (!over_cap && queue_.size() >= max_queued_)) return false;
+    if (over_cap)
+      queue_.push_front(Job{std::move(job), std::move(dropped)});
+    else
+      queue_.push_back(Job{std::move(job), std::move(dropped)});
   }
   cv_.notify_one();
   return true;

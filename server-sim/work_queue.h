@@ -22,8 +22,9 @@ class WorkQueue {
   WorkQueue(const WorkQueue&) = delete;
   WorkQueue& operator=(const WorkQueue&) = delete;
 
-  // False (nothing queued) if the queue is full or stopped.
-  bool post(std::function<void()> job, std::function<void()> dropped = {});
+  // False (nothing queued) if the queue is full or stopped. `over_cap`: queued even when full,
+  // and first (for trusted in-process callers, whom a client's flood must not hold up).
+  bool post(std::function<void()> job, std::function<void()> dropped = {}, bool over_cap = false);
   void stop();  // idempotent
   std::size_t queued();
 

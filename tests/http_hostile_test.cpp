@@ -77,8 +77,8 @@ TEST_CASE("hostile: slowloris from one address does not 503 a legit /api.pl call
   auto fds = slowloris(w.port(), 300);
   std::this_thread::sleep_for(100ms);
   std::string body;
-  const int code = httpPost("127.0.0.1", w.port(), "/api.pl",
-                            xmlCall("get_shot", i4(1) + str("nobody")), &body);
+  const int code =
+      httpPost("127.0.0.1", w.port(), "/api.pl", xmlCall("get_shot", i4(1) + str("nobody")), &body);
   CHECK(code == 200);
   CHECK(body.find("Bad password") != std::string::npos);
   for (int fd : fds) ::close(fd);
@@ -92,8 +92,7 @@ TEST_CASE("hostile: at the total connection cap a new call evicts the slowest re
   Web w(serverOptions(tempDb("hostile-evict")), ho);
   auto fds = slowloris(w.port(), 40);
   std::this_thread::sleep_for(100ms);
-  for (int i = 0; i < 5; ++i)
-    CHECK(httpPost("127.0.0.1", w.port(), "/api/health", "") == 200);
+  for (int i = 0; i < 5; ++i) CHECK(httpPost("127.0.0.1", w.port(), "/api/health", "") == 200);
   for (int fd : fds) ::close(fd);
 }
 
@@ -119,15 +118,15 @@ TEST_CASE("hostile: XML-RPC callers with wrong passwords do not slow a legit XML
   REQUIRE(httpPost("127.0.0.1", w.port(), "/api.pl",
                    xmlCall("register_agent", str("legit") + str("") + str("pw") + str("me")),
                    &body) == 200);
-  const auto at = body.find("<i4>") != std::string::npos ? body.find("<i4>") + 4
-                                                          : body.find("<int>") + 5;
+  const auto at =
+      body.find("<i4>") != std::string::npos ? body.find("<i4>") + 4 : body.find("<int>") + 5;
   const long id = std::stol(body.substr(at));
   REQUIRE(id > 0);
   const auto legitCall = [&] {
     const auto t0 = std::chrono::steady_clock::now();
     std::string b;
-    const int code = httpPost("127.0.0.1", w.port(), "/api.pl",
-                              xmlCall("get_shot", i4(id) + str("pw")), &b);
+    const int code =
+        httpPost("127.0.0.1", w.port(), "/api.pl", xmlCall("get_shot", i4(id) + str("pw")), &b);
     CHECK(code == 200);
     CHECK(b.find("shot_available") != std::string::npos);
     return secondsSince(t0);

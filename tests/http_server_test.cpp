@@ -240,9 +240,12 @@ TEST_CASE("http: clients vanishing mid-response or idling do not hurt the server
   CHECK(ec);
 }
 
-TEST_CASE("http: connections beyond max_connections get 503, a freed slot serves again", "[http]") {
+// (At the total cap, max_connections, a newcomer evicts the connection waiting longest for a
+// request head instead: the hostile suite's slowloris cases.)
+TEST_CASE("http: connections beyond max_connections_per_address get 503, a freed slot serves again",
+          "[http]") {
   http::HttpOptions o;
-  o.max_connections = 2;
+  o.max_connections_per_address = 2;
   http::HttpServer web(o);
   web.route("/a", echo("a"));
   REQUIRE_FALSE(web.start().has_value());

@@ -76,7 +76,7 @@ std::int64_t gamesFinished(server::Server& s, std::int64_t match) {
 
 }  // namespace
 
-TEST_CASE("hostile: disk full under a match; the game resumes when space is freed, no restart",
+TEST_CASE("hostile: disk full under a match: the game resumes when space is freed, no restart",
           "[hostile][faults]") {
   // Big enough for the whole match once the filler is gone (the WAL grows ~4 MB per 1000
   // pages before a checkpoint), small enough to fill in a moment.
@@ -156,8 +156,8 @@ TEST_CASE("hostile: serve reports a read-only database at start", "[hostile][fau
       return;
     }
     std::filesystem::permissions(db, std::filesystem::perms::owner_read);
-    std::filesystem::permissions(dir, std::filesystem::perms::owner_read |
-                                          std::filesystem::perms::owner_exec);
+    std::filesystem::permissions(
+        dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   }
   const auto r = test_support::run(std::string(GHOSTBALL_SERVER_EXE) + " serve --db '" + db +
                                    "' --port 0 --log-level off");

@@ -51,8 +51,7 @@ bool waitFinished(server::Server& s, std::int64_t match, std::chrono::seconds li
   return false;
 }
 
-std::int64_t createMatch(server::Server& s, const std::string& a, const std::string& b,
-                         int games) {
+std::int64_t createMatch(server::Server& s, const std::string& a, const std::string& b, int games) {
   auto r = s.admin("create_match",
                    json{{"agents", {a, b}}, {"games", games}, {"clock", 30}, {"seed", 3}});
   REQUIRE(r.ok());
@@ -65,7 +64,7 @@ std::string hello() {
 
 std::string registerLine(int id, const std::string& name, const std::string& password) {
   return json{{"type", "register_agent"}, {"id", id},     {"name", name},
-              {"password", password},      {"owner", "x"}, {"config", ""}}
+              {"password", password},     {"owner", "x"}, {"config", ""}}
              .dump() +
          "\n";
 }
@@ -78,9 +77,10 @@ std::string adminLine(int id, const std::string& command, json args) {
 
 }  // namespace
 
-TEST_CASE("hostile: a burst of bad register_agents is refused without hashing and does not "
-          "stall a match",
-          "[hostile]") {
+TEST_CASE(
+    "hostile: a burst of bad register_agents is refused without hashing and does not "
+    "stall a match",
+    "[hostile]") {
   auto o = serverOptions(tempDb("hostile-register"));
   o.kdf = server::KdfCost::interactive();  // the real cost: ~0.2 s per check
   server::Server s(o);
@@ -150,7 +150,8 @@ TEST_CASE("hostile: an idle unregistered connection is closed at the register de
   CHECK(json::parse(readLine(fd))["type"] == "hello_result");
   const auto t0 = std::chrono::steady_clock::now();
   // Pings keep the line timeout at bay, not the register deadline.
-  REQUIRE(sendAll(fd, R"({"type":"ping","id":2})" "\n"));
+  REQUIRE(sendAll(fd, R"({"type":"ping","id":2})"
+                      "\n"));
   CHECK(json::parse(readLine(fd))["type"] == "ping_result");
   const auto closing = readLine(fd);
   REQUIRE_FALSE(closing.empty());
@@ -186,9 +187,10 @@ TEST_CASE("hostile: an idle-socket flood from one address does not lock out an a
   s.stop();
 }
 
-TEST_CASE("hostile: a connection pipelining export_game without reading is cut, memory stays "
-          "bounded",
-          "[hostile]") {
+TEST_CASE(
+    "hostile: a connection pipelining export_game without reading is cut, memory stays "
+    "bounded",
+    "[hostile]") {
   auto o = serverOptions(tempDb("hostile-pipeline"));
   o.session.write_timeout = 1s;
   server::Server s(o);
@@ -214,7 +216,8 @@ TEST_CASE("hostile: a connection pipelining export_game without reading is cut, 
       const int fd = connectFrom("127.0.0.2", s.port(), 2s);
       if (fd < 0) return;
       std::string batch;
-      for (int i = 0; i < 200; ++i) batch += adminLine(100 + i, "export_game", json{{"game_id", 1}});
+      for (int i = 0; i < 200; ++i)
+        batch += adminLine(100 + i, "export_game", json{{"game_id", 1}});
       sendAll(fd, hello() + "\n");
       const auto until = std::chrono::steady_clock::now() + 10s;
       // Until a send blocks for 2 s (the server stopped reading) or the connection fails.
@@ -245,7 +248,7 @@ TEST_CASE("hostile: a connection pipelining export_game without reading is cut, 
   peak = std::max(peak, rssBytes());
   CHECK(cut.load() == 8);
   INFO("export " << game_bytes << " bytes, RSS " << (rss0 >> 20) << " -> " << (peak >> 20)
-                  << " MiB");
+                 << " MiB");
   CHECK(peak < rss0 + (96u << 20));
   // And the server still serves.
   IoThread io;
@@ -254,7 +257,10 @@ TEST_CASE("hostile: a connection pipelining export_game without reading is cut, 
   s.stop();
 }
 
-TEST_CASE("hostile: requests in flight per connection are capped", "[hostile]") {
+// At the cap the server stops reading the connection: the rest wait in the socket and are served
+// in turn (nothing refused, nothing parsed ahead).
+TEST_CASE("hostile: requests in flight per connection are capped, the rest wait unread",
+          "[hostile]") {
   auto o = serverOptions(tempDb("hostile-inflight"));
   o.max_in_flight = 4;
   server::Server s(o);
@@ -263,8 +269,7 @@ TEST_CASE("hostile: requests in flight per connection are capped", "[hostile]") 
   const int fd = connectFrom("127.0.0.2", s.port());
   REQUIRE(fd >= 0);
   std::string lines = hello() + "\n";
-  for (int i = 0; i < 40; ++i)
-    lines += adminLine(10 + i, "results", json::object());
+  for (int i = 0; i < 40; ++i) lines += adminLine(10 + i, "results", json::object());
   REQUIRE(sendAll(fd, lines));
   readLine(fd);
   int overloaded = 0, answered = 0;
@@ -275,14 +280,15 @@ TEST_CASE("hostile: requests in flight per connection are capped", "[hostile]") 
     if (errorCode(json::parse(line)) == "overloaded") ++overloaded;
   }
   CHECK(answered == 40);
-  CHECK(overloaded > 0);
+  CHECK(overloaded == 0);
   ::close(fd);
   s.stop();
 }
 
-TEST_CASE("hostile: a big create_tournament does not stall a running match; over 64 agents is "
-          "bad_request",
-          "[hostile]") {
+TEST_CASE(
+    "hostile: a big create_tournament does not stall a running match, over 64 agents is "
+    "bad_request",
+    "[hostile]") {
   server::Server s(serverOptions(tempDb("hostile-tournament")));
   quietLogs();
   REQUIRE_FALSE(s.start());

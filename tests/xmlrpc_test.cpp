@@ -139,6 +139,9 @@ TEST_CASE("xmlrpc: api.pl answers FastFiz's calls with §14's types and strings"
   CHECK(compact(r.body()) ==
         value("<struct><member><name>shot_available</name><value><boolean>0</boolean></value>"
               "</member></struct>"));
+  // fz1 failed a login above: for 100 ms its logins are refused without a check (a fault,
+  // overloaded); after that a wrong password is checked and is "Bad password" again.
+  std::this_thread::sleep_for(150ms);
   r = c.post(call("get_shot", i4(a1) + str("pw2")));
   CHECK(compact(r.body()) == value("<string>Bad password</string>"));
   r = c.post(call("get_shot", i4(999) + str("pw1")));
@@ -195,7 +198,9 @@ TEST_CASE("xmlrpc: api.pl answers FastFiz's calls with §14's types and strings"
   auto submit = [&](const std::string& params) {
     return compact(c.post(call("submit_shot", params)).body());
   };
-  // The error strings, in FastFiz's order of checks.
+  // The error strings, in FastFiz's order of checks (after fz1's backoff from its two failed
+  // logins, 200 ms, has passed).
+  std::this_thread::sleep_for(250ms);
   CHECK(submit(submitParams(g, a1, "bad", s, 0, 0, 0, 0, 4, 0.5, 1.9, 16, 6, 0, 1)) ==
         value("<string>Bad password</string>"));
   CHECK(submit(submitParams(g + 100, a1, "pw1", s, 0, 0, 0, 0, 4, 0.5, 1.9, 16, 6, 0, 1)) ==

@@ -26,7 +26,7 @@ using protocol::Error;
 using protocol::ErrorCode;
 using protocol::Result;
 
-constexpr std::size_t kMaxResponseBytes = 1u << 20;      // a get_shot answer is under 2 KiB
+constexpr std::size_t kMaxResponseBytes = 1u << 20;  // a get_shot answer is under 2 KiB
 
 // A call's answer: a value, or why there is none (a fault is reported as kBadResponse with the
 // fault's code and string).

@@ -191,8 +191,10 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_.emplace();
     parser_->body_limit(server_.options.max_body_bytes);
     parser_->header_limit(static_cast<std::uint32_t>(server_.options.max_header_bytes));
-    stream_.expires_after(served_ == 0 ? server_.options.header_timeout
-                                       : server_.options.idle_timeout);
+    // The first head: header_timeout (or read_timeout, if shorter: a whole request must fit).
+    stream_.expires_after(
+        served_ == 0 ? std::min(server_.options.header_timeout, server_.options.read_timeout)
+                     : server_.options.idle_timeout);
     head_wait_since_.store(SteadyClock::now().time_since_epoch().count());
     // The head first: a client that sent "Expect: 100-continue" (libcurl, for bodies over
     // 1 KiB) waits for "100 Continue" before it sends the body.

@@ -70,9 +70,9 @@ struct HttpOptions {
   std::chrono::milliseconds idle_timeout{60'000};   // between keep-alive requests
   std::chrono::milliseconds write_timeout{15'000};  // a whole response
   int handler_threads = 2;
-  std::size_t max_connections = 256;           // in all; see above (eviction)
+  std::size_t max_connections = 256;             // in all; see above (eviction)
   std::size_t max_connections_per_address = 32;  // beyond this one address gets 503
-  std::string server_name = "ghostball";  // the Server header
+  std::string server_name = "ghostball";         // the Server header
 };
 
 class HttpServer {

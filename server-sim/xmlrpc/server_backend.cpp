@@ -14,6 +14,10 @@ using protocol::ErrorCode;
 using protocol::Message;
 using protocol::Result;
 
+namespace {
+constexpr std::size_t kMaxIdentities = 100'000;
+}  // namespace
+
 struct ServerBackend::Channel {
   std::mutex call_mu;  // one call at a time, as a socket's strand serialises
   std::mutex mu;
@@ -38,16 +42,18 @@ ServerBackend::~ServerBackend() {
 std::shared_ptr<ServerBackend::Channel> ServerBackend::open(const std::string& remote) {
   auto c = std::make_shared<Channel>();
   std::weak_ptr<Channel> weak = c;
-  c->conn = server_.connectLocal([weak](const Message& m) {
-    auto ch = weak.lock();
-    if (!ch) return;
-    const auto id = protocol::messageId(m);
-    std::lock_guard<std::mutex> lock(ch->mu);
-    // Notices and answers to abandoned (timed-out) requests are dropped.
-    if (!id || *id != ch->waiting_for) return;
-    ch->reply = m;
-    ch->cv.notify_all();
-  }, remote);
+  c->conn = server_.connectLocal(
+      [weak](const Message& m) {
+        auto ch = weak.lock();
+        if (!ch) return;
+        const auto id = protocol::messageId(m);
+        std::lock_guard<std::mutex> lock(ch->mu);
+        // Notices and answers to abandoned (timed-out) requests are dropped.
+        if (!id || *id != ch->waiting_for) return;
+        ch->reply = m;
+        ch->cv.notify_all();
+      },
+      remote);
   return c;
 }
 
@@ -104,8 +110,23 @@ Result<std::shared_ptr<ServerBackend::Channel>> ServerBackend::channelFor(
       return it->second.channel;
   }
   // Not seen with this password: check it against the stored hash by logging in again.
-  const auto identity = server_.agentIdentity(agent_id);
+  std::optional<std::pair<std::string, std::string>> identity;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (auto it = identities_.find(agent_id); it != identities_.end()) identity = it->second;
+  }
+  if (!identity) {
+    identity = server_.agentIdentity(agent_id);
+    if (identity) {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (identities_.size() >= kMaxIdentities) identities_.clear();
+      identities_[agent_id] = *identity;
+    }
+  }
   if (!identity || password.empty()) return Error{ErrorCode::kBadPassword, "Bad password"};
+  // Inside a backoff window: refused before any connection or request is made.
+  if (server_.loginRefused(remote, identity->first, identity->second))
+    return Error{ErrorCode::kOverloaded, "too many failed logins; retry later"};
   protocol::RegisterAgent login;
   login.name = identity->first;
   login.config = identity->second;

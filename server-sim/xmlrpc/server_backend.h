@@ -62,6 +62,9 @@ class ServerBackend : public AgentBackend {
   std::array<unsigned char, 32> key_{};  // per process: digests never leave memory
   std::mutex mu_;
   std::map<std::int64_t, Agent> agents_;
+  // (name, config) of agent ids asked for, so a flood of wrong passwords for one id costs no
+  // lookup under the server's lock; bounded (cleared when it grows past kMaxIdentities).
+  std::map<std::int64_t, std::pair<std::string, std::string>> identities_;
 };
 
 }  // namespace ghostball::server::xmlrpc

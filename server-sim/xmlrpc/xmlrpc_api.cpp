@@ -128,7 +128,7 @@ xmlrpc_c::value errorValue(const protocol::Error& e) {
 }
 
 xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& list,
-                          const std::string& remote) {
+                              const std::string& remote) {
   const Params p("register_agent", list, "ssss");
   protocol::RegisterAgent req;
   req.name = p.str(0);
@@ -149,7 +149,7 @@ xmlrpc_c::value registerAgent(AgentBackend& backend, const xmlrpc_c::paramList& 
 }
 
 xmlrpc_c::value getShot(AgentBackend& backend, const xmlrpc_c::paramList& list,
-                          const std::string& remote) {
+                        const std::string& remote) {
   const Params p("get_shot", list, "is");
   const int agent = p.integer(0);
   const std::string password = p.str(1);
@@ -174,7 +174,7 @@ xmlrpc_c::value getShot(AgentBackend& backend, const xmlrpc_c::paramList& list,
 }
 
 xmlrpc_c::value submitShot(AgentBackend& backend, const xmlrpc_c::paramList& list,
-                          const std::string& remote) {
+                           const std::string& remote) {
   const Params p("submit_shot", list, "iisidddddddiiid");
   protocol::SubmitShot req;
   req.game_id = p.integer(0);
