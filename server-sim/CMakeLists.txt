@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 add_library(ghostball_http http/http_server.cpp)
 target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
+  PRIVATE ghostball_protocol nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
 
 # The match engine: a match's game rules as pure functions (no sockets, SQL or threads), and the
 # match's secret its draws are keyed by (libsodium's BLAKE2b and CSPRNG).
@@ -26,7 +26,8 @@ target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
 
 add_library(ghostball_server game_store.cpp records.cpp agent_registry.cpp password.cpp
-  credentials.cpp server.cpp server_requests.cpp server_admin.cpp verify_match.cpp)
+  credentials.cpp login_guard.cpp work_queue.cpp server.cpp server_requests.cpp server_admin.cpp
+  verify_match.cpp)
 target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)

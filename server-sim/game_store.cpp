@@ -279,6 +279,15 @@ std::optional<AgentLogin> GameStore::agentLogin(const std::string& name,
   return login;
 }
 
+std::optional<std::pair<std::string, std::string>> GameStore::agentIdentity(std::int64_t agent_id) {
+  auto s = db_->prepare("SELECT name, config FROM agents WHERE id=?1");
+  s.args(agent_id);
+  if (!s.step()) return std::nullopt;
+  auto identity = std::make_pair(s.text(0), s.text(1));
+  s.run();
+  return identity;
+}
+
 void GameStore::insertAgentIfNew(const std::string& name, const std::string& config,
                                  const std::string& owner, const std::string& pwhash) {
   db_->prepare(

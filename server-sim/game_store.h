@@ -69,6 +69,7 @@ class GameStore {
 
   // Agents
   std::optional<AgentLogin> agentLogin(const std::string& name, const std::string& config);
+  std::optional<std::pair<std::string, std::string>> agentIdentity(std::int64_t agent_id);
   void insertAgentIfNew(const std::string& name, const std::string& config,
                         const std::string& owner, const std::string& pwhash);
 

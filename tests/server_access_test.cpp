@@ -178,10 +178,15 @@ TEST_CASE("identity: an agent scheduled before it registered cannot be claimed",
   auto hijack = registerAs(attacker, "victim1", "first-come");
   REQUIRE_FALSE(hijack);
   CHECK(hijack.error().code == ErrorCode::kBadPassword);
-  // The owner, with the password the operator was shown, is the agent.
+  // The owner, with the password the operator was shown, is the agent (after the failed
+  // attempt's backoff, which answers overloaded: agents retry that).
   SyncClient owner(io, s.server.port());
   REQUIRE(owner.hello());
   auto ok = registerAs(owner, "victim1", issued[0]["password"].get<std::string>());
+  for (int i = 0; i < 100 && !ok && ok.error().code == ErrorCode::kOverloaded; ++i) {
+    std::this_thread::sleep_for(50ms);
+    ok = registerAs(owner, "victim1", issued[0]["password"].get<std::string>());
+  }
   REQUIRE(ok);
   CHECK(ok->agent_id == issued[0]["agent_id"].get<std::int64_t>());
 
