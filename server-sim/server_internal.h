@@ -155,6 +155,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
   }
 
   void send(const Message& m) {
+    if (!std::holds_alternative<protocol::ErrorResponse>(m)) refused_in_a_row_ = 0;
     if (protocol::messageId(m)) {
       // An answer: one request fewer in flight (never below zero).
       int n = in_flight_.load();
@@ -177,11 +178,35 @@ class Server::ConnHandler : public protocol::SessionHandler,
                  protocol::describe(e.error));
     sendUncounted(e);
   }
-  // Every rejected client input is a warning.
+  // Every rejected client input is a warning. A connection that keeps sending requests the
+  // server must refuse for what they are (admin without the token, requests before hello or
+  // register, malformed ones) is cut after kMaxRefusedInARow: answering them costs the one I/O
+  // thread a parse and an answer each, and a client that pipelines thousands of them (and
+  // reconnects) would otherwise slow every game (issue 15's export_game flood).
   void reject(const protocol::ErrorResponse& e) {
     spdlog::warn("{} (agent {}): rejected: {}", remote_, agent_id_.load(),
                  protocol::describe(e.error));
     send(e);
+    if (isClientFault(e.error.code) && ++refused_in_a_row_ >= kMaxRefusedInARow) {
+      if (auto s = session_.lock())
+        s->closeWithError(Error{ErrorCode::kOverloaded, "too many refused requests in a row"});
+    }
+  }
+  static constexpr int kMaxRefusedInARow = 16;
+  static bool isClientFault(ErrorCode c) {
+    switch (c) {
+      case ErrorCode::kBadRequest:
+      case ErrorCode::kOutOfRange:
+      case ErrorCode::kUnknownType:
+      case ErrorCode::kVersionMismatch:
+      case ErrorCode::kHelloRequired:
+      case ErrorCode::kNotRegistered:
+      case ErrorCode::kForbidden:
+      case ErrorCode::kUnknownCommand:
+        return true;
+      default:
+        return false;
+    }
   }
   void reject(RequestId id, ErrorCode code, std::string msg) {
     reject(protocol::ErrorResponse{id, Error{code, std::move(msg)}});
@@ -196,6 +221,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
   std::unique_ptr<protocol::ConnectionLimits::Slot> slot_;  // a socket's place in the caps
   std::unique_ptr<asio::steady_timer> register_timer_;
   std::atomic<int> in_flight_{0};
+  std::atomic<int> refused_in_a_row_{0};   // client-fault refusals since the last answer
   bool hello_ = false;                     // strand only
   bool admin_ = false;                     // said hello with the admin token; strand only
   std::atomic<std::int64_t> agent_id_{0};  // set under mu_

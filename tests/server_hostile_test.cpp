@@ -272,7 +272,14 @@ TEST_CASE("hostile: requests in flight per connection are capped, the rest wait 
   REQUIRE_FALSE(s.start());
   const int fd = connectFrom("127.0.0.2", s.port());
   REQUIRE(fd >= 0);
-  std::string lines = hello() + "\n";
+  // An admin session (the token in its hello): 40 pipelined admin requests, all of them served.
+  std::string lines = json{{"type", "hello"},
+                           {"id", 1},
+                           {"protocol", "ghostball"},
+                           {"version", 1},
+                           {"admin_token", s.adminToken()}}
+                          .dump() +
+                      "\n";
   for (int i = 0; i < 40; ++i) lines += adminLine(10 + i, "results", json::object());
   REQUIRE(sendAll(fd, lines));
   readLine(fd);
