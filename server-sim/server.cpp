@@ -63,6 +63,7 @@ std::optional<Error> Server::start() {
       io_, protocol::tcp::endpoint(address, options_.port), options_.session,
       [this](const protocol::tcp::endpoint& remote) -> std::shared_ptr<protocol::SessionHandler> {
         if (stopping_.load()) return nullptr;
+        if (penalized(remote.address().to_string())) return nullptr;
         protocol::ConnectionLimits::Verdict why{};
         auto slot = limits_->admit(remote.address().to_string(), &why);
         if (!slot) {
@@ -152,6 +153,23 @@ void Server::stop() {
   admin_store_.reset();
   store_.reset();
   spdlog::info("ghostball-server stopped");
+}
+
+void Server::penalize(const std::string& address) {
+  const auto now = Clock::now();
+  std::lock_guard<std::mutex> lock(penalty_mu_);
+  if (penalty_until_.size() >= 4096)  // many addresses: forget the ones whose time is up
+    std::erase_if(penalty_until_, [&](const auto& kv) { return kv.second <= now; });
+  penalty_until_[address] = now + kAbusePenalty;
+}
+
+bool Server::penalized(const std::string& address) {
+  std::lock_guard<std::mutex> lock(penalty_mu_);
+  const auto it = penalty_until_.find(address);
+  if (it == penalty_until_.end()) return false;
+  if (it->second > Clock::now()) return true;
+  penalty_until_.erase(it);
+  return false;
 }
 
 bool Server::isAdminToken(const std::string& token) const {

@@ -231,6 +231,14 @@ class Server {
   std::thread io_thread_;
   std::shared_ptr<protocol::Listener> listener_;
   std::shared_ptr<protocol::ConnectionLimits> limits_;
+  // Addresses one of whose connections was cut for abuse (ConnHandler::reject): their new
+  // connections are refused at accept until the time, so a client that reconnects at once to
+  // send more refused requests costs an accept, not a session and its parsing.
+  static constexpr std::chrono::seconds kAbusePenalty{2};
+  void penalize(const std::string& address);
+  bool penalized(const std::string& address);
+  std::mutex penalty_mu_;
+  std::map<std::string, Clock::time_point> penalty_until_;
   std::unique_ptr<LoginGuard> login_;
   std::unique_ptr<GameStore> admin_store_;  // the admin thread's connection
   std::unique_ptr<WorkQueue> admin_queue_;

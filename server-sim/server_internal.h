@@ -188,8 +188,10 @@ class Server::ConnHandler : public protocol::SessionHandler,
                  protocol::describe(e.error));
     send(e);
     if (isClientFault(e.error.code) && ++refused_in_a_row_ >= kMaxRefusedInARow) {
-      if (auto s = session_.lock())
+      if (auto s = session_.lock()) {
+        server_.penalize(address_);
         s->closeWithError(Error{ErrorCode::kOverloaded, "too many refused requests in a row"});
+      }
     }
   }
   static constexpr int kMaxRefusedInARow = 16;

@@ -353,3 +353,42 @@ TEST_CASE("hostile: a graceful stop does not wait for queued password checks", "
   CHECK(secondsSince(t0) < 1.5);  // 17 checks in a row would take > 3 s
   for (int fd : fds) ::close(fd);
 }
+
+// A client that keeps sending requests the server must refuse (here admin without the token) is
+// cut after 16 in a row, and its address is refused at accept for a moment: reconnecting at once
+// to send more costs an accept, not a session and its parsing (flood_bench's export_game
+// pipeliners: 27x a match's time before, about 1x after). Other addresses are served.
+TEST_CASE("hostile: refused requests in a row cut the connection and hold off its address",
+          "[hostile]") {
+  server::Server s(serverOptions(tempDb("hostile-refused")));
+  quietLogs();
+  REQUIRE_FALSE(s.start());
+  const int fd = connectFrom("127.0.0.2", s.port());
+  REQUIRE(fd >= 0);
+  std::string lines = hello() + "\n";
+  for (int i = 0; i < 40; ++i) lines += adminLine(10 + i, "export_game", json{{"game_id", 1}});
+  REQUIRE(sendAll(fd, lines));
+  int forbidden = 0, answers = 0;
+  readLine(fd);  // hello_result
+  for (std::string line; !(line = readLine(fd)).empty();) {
+    ++answers;
+    if (errorCode(json::parse(line)) == "forbidden") ++forbidden;
+  }
+  ::close(fd);
+  CHECK(forbidden == 16);    // then the connection closed
+  CHECK(answers == 16 + 1);  // and the last line says why (overloaded)
+  // The same address at once: refused at accept (an overloaded line, then the close).
+  const int again = connectFrom("127.0.0.2", s.port());
+  REQUIRE(again >= 0);
+  sendAll(again, hello() + "\n");
+  const std::string refused = readLine(again);
+  ::close(again);
+  CHECK(errorCode(json::parse(refused.empty() ? std::string("{}") : refused)) == "overloaded");
+  // Another address is served as usual.
+  const int other = connectFrom("127.0.0.1", s.port());
+  REQUIRE(other >= 0);
+  REQUIRE(sendAll(other, hello() + "\n"));
+  CHECK(json::parse(readLine(other)).value("type", "") == "hello_result");
+  ::close(other);
+  s.stop();
+}
