@@ -22,6 +22,14 @@ void checkText(std::string_view s, std::string_view what, std::size_t min_bytes,
     throw std::invalid_argument(*problem);
 }
 
+bool agentExists(Db& db, std::int64_t id) {
+  auto s = db.prepare("SELECT id FROM agents WHERE id=?1");
+  s.args(id);
+  const bool exists = s.step();
+  s.run();  // reset the cached statement
+  return exists;
+}
+
 }  // namespace
 
 std::string AgentRef::text() const {
@@ -98,11 +106,7 @@ std::optional<std::int64_t> findAgent(Db& db, const std::string& name, const std
 
 std::int64_t resolveAgent(Db& db, const AgentRef& ref, AgentProvisioning& provisioning) {
   if (ref.id) {
-    auto s = db.prepare("SELECT id FROM agents WHERE id=?1");
-    s.args(*ref.id);
-    const bool exists = s.step();
-    s.run();
-    if (!exists) throw std::invalid_argument("no agent " + ref.text());
+    if (!agentExists(db, *ref.id)) throw std::invalid_argument("no agent " + ref.text());
     return *ref.id;
   }
   if (auto id = findAgent(db, ref.name, ref.config)) return *id;
@@ -124,15 +128,9 @@ std::int64_t resolveAgent(Db& db, const AgentRef& ref, AgentProvisioning& provis
 
 std::int64_t setAgentPassword(Db& db, const AgentRef& ref, const std::string& password,
                               KdfCost kdf) {
-  std::optional<std::int64_t> id;
-  if (ref.id) {
-    auto s = db.prepare("SELECT id FROM agents WHERE id=?1");
-    s.args(*ref.id);
-    if (s.step()) id = s.integer(0);
-    s.run();
-  } else {
-    id = findAgent(db, ref.name, ref.config);
-  }
+  std::optional<std::int64_t> id = ref.id;
+  if (id && !agentExists(db, *id)) id.reset();
+  if (!ref.id) id = findAgent(db, ref.name, ref.config);
   if (!id) throw std::invalid_argument("no agent " + protocol::escapeForDisplay(ref.text()));
   db.prepare("UPDATE agents SET pwhash=?2 WHERE id=?1")
       .args(*id, hashPassword(password, kdf))

@@ -77,6 +77,14 @@ json matchJson(const MatchArgs& m) {
   return j;
 }
 
+// A password from the environment variable `var` (never from argv, which `ps` shows).
+std::string passwordFromEnv(const std::string& var, const std::string& option) {
+  const char* value = std::getenv(var.c_str());
+  if (value == nullptr || *value == '\0')
+    throw std::invalid_argument(option + ": environment variable " + var + " is not set");
+  return value;
+}
+
 // --credential REF=VAR: the password of agent REF, if the command creates it, from the
 // environment variable VAR (a password on the command line would show in `ps`).
 std::map<std::string, std::string> credentialsFromEnv(const std::vector<std::string>& specs) {
@@ -87,11 +95,7 @@ std::map<std::string, std::string> credentialsFromEnv(const std::vector<std::str
       throw std::invalid_argument("--credential " + spec + ": expected NAME[:CONFIG]=ENVVAR");
     const AgentRef ref = parseAgentRef(spec.substr(0, eq));
     if (ref.id) throw std::invalid_argument("--credential: name an agent, not an id");
-    const char* value = std::getenv(spec.substr(eq + 1).c_str());
-    if (value == nullptr || *value == '\0')
-      throw std::invalid_argument("--credential: environment variable " + spec.substr(eq + 1) +
-                                  " is not set");
-    out[ref.text()] = value;
+    out[ref.text()] = passwordFromEnv(spec.substr(eq + 1), "--credential");
   }
   return out;
 }
@@ -390,15 +394,9 @@ int main(int argc, char** argv) {
       std::printf("%lld\n", static_cast<long long>(id));
     } else if (aa->parsed()) {
       const AgentRef ref = parseAgentRef(new_agent);
-      std::string password;
-      if (!password_env.empty()) {
-        const char* v = std::getenv(password_env.c_str());
-        if (v == nullptr || *v == '\0')
-          throw std::invalid_argument("--password-env: " + password_env + " is not set");
-        password = v;
-      }
-      const bool generated = password.empty();
-      if (generated) password = newAgentPassword();
+      const bool generated = password_env.empty();
+      const std::string password =
+          generated ? newAgentPassword() : passwordFromEnv(password_env, "--password-env");
       std::int64_t id = 0;
       if (reset_password) {
         id = setAgentPassword(database, ref, password, KdfCost::interactive());

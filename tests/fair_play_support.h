@@ -22,6 +22,7 @@
 #include "server-sim/http/http_server.h"
 #include "server-sim/server.h"
 #include "server-sim/viewer/viewer_api.h"
+#include "server_options_support.h"
 #include "server_test_support.h"
 
 namespace fair_test {
@@ -64,25 +65,15 @@ struct FairServer {
     server.stop();
   }
   static ghostball::server::ServerOptions options(const std::string& db) {
-    ghostball::server::ServerOptions o;
-    o.db_path = db;
-    o.port = 0;
-    o.kdf = ghostball::server::KdfCost::minimal();
-    o.db_poll = std::chrono::milliseconds(20);
-    return o;
+    return server_test::testServerOptions(db);
   }
   std::uint16_t port() const { return server.port(); }
 
   // New agents named by create_match get the bots' password "pw" (no agent is claimable).
   json admin(const std::string& command, const json& in) {
     json args = in;
-    if ((command == "create_match" || command == "create_tournament") &&
-        !args.contains("credentials")) {
-      json creds = json::object();
-      for (const auto& a : args.value("agents", json::array()))
-        if (a.is_string()) creds[a.get<std::string>()] = "pw";
-      args["credentials"] = creds;
-    }
+    if (command == "create_match" || command == "create_tournament")
+      server_test::withBotPasswords(args);
     auto r = server.admin(command, args);
     INFO(command << " " << args.dump());
     REQUIRE(r.ok());

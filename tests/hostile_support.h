@@ -19,6 +19,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server-sim/server.h"
+#include "server_options_support.h"
 #include "server_test_support.h"
 
 namespace hostile {
@@ -114,12 +115,7 @@ inline void quietLogs() {
 }
 
 inline ghostball::server::ServerOptions serverOptions(const std::string& db) {
-  ghostball::server::ServerOptions o;
-  o.db_path = db;
-  o.port = 0;
-  o.kdf = ghostball::server::KdfCost::minimal();
-  o.db_poll = std::chrono::milliseconds(20);
-  return o;
+  return server_test::testServerOptions(db);
 }
 
 }  // namespace hostile

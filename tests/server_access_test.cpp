@@ -20,6 +20,7 @@
 #include "server-sim/db.h"
 #include "server-sim/records.h"
 #include "server-sim/server.h"
+#include "server_options_support.h"
 #include "server_test_support.h"
 
 #include <spdlog/spdlog.h>
@@ -32,11 +33,7 @@ using nlohmann::json;
 namespace {
 
 server::ServerOptions serverOptions(const std::string& db, bool allow_admin = true) {
-  server::ServerOptions o;
-  o.db_path = db;
-  o.port = 0;
-  o.kdf = server::KdfCost::minimal();
-  o.db_poll = std::chrono::milliseconds(20);
+  server::ServerOptions o = testServerOptions(db);
   o.allow_admin = allow_admin;
   return o;
 }

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server-sim/server.h"
+#include "server_options_support.h"
 #include "server_test_support.h"
 #include "tests/support/bot.h"
 
@@ -29,20 +30,7 @@ struct TestServer {
     auto e = server.start();
     REQUIRE_FALSE(e.has_value());
   }
-  static void withBotPasswords(json& args) {
-    json creds = json::object();
-    for (const auto& a : args.value("agents", json::array()))
-      if (a.is_string()) creds[a.get<std::string>()] = "pw";
-    args["credentials"] = creds;
-  }
-  static server::ServerOptions options(std::string db) {
-    server::ServerOptions o;
-    o.db_path = std::move(db);
-    o.port = 0;
-    o.kdf = server::KdfCost::minimal();
-    o.db_poll = std::chrono::milliseconds(20);
-    return o;
-  }
+  static server::ServerOptions options(std::string db) { return testServerOptions(db); }
   std::uint16_t port() const { return server.port(); }
   // The agents named in `args` that do not exist yet are created with the bots' password "pw".
   std::int64_t match(json args) {
@@ -353,7 +341,7 @@ TEST_CASE("server: win off the break mode and a round robin", "[server][tcp]") {
   const auto mid =
       ts.match({{"agents", {"breaker", "cons"}}, {"games", 3}, {"mode", "win_off_break"}});
   json rr{{"name", "rr"}, {"agents", {"p", "q", "r"}}, {"games", 1}};
-  TestServer::withBotPasswords(rr);
+  withBotPasswords(rr);
   auto t = ts.server.admin("create_tournament", rr);
   REQUIRE(t.ok());
   std::vector<std::shared_ptr<Bot>> bots;
