@@ -41,6 +41,15 @@ constexpr std::array<RulesetNames, 2> kRulesets{{
     {Ruleset::kBca, "bca"},
 }};
 
+struct GameTypeNames {
+  GameType value;
+  std::string_view name;
+};
+constexpr std::array<GameTypeNames, 2> kGameTypes{{
+    {GameType::kEightBall, "eight"},
+    {GameType::kNineBall, "nine"},
+}};
+
 // The field of the row whose key field equals `key`, or `fallback`.
 template <class Row, std::size_t N, class Key, class Field, class Result>
 Result lookup(const std::array<Row, N>& table, Key Row::*key_field, const Key& key,
@@ -81,6 +90,16 @@ std::string_view rulesetName(Ruleset r) {
 std::optional<Ruleset> rulesetFromName(std::string_view name) {
   return lookup(kRulesets, &RulesetNames::name, name, &RulesetNames::value,
                 std::optional<Ruleset>());
+}
+
+std::string_view gameTypeName(GameType g) {
+  return lookup(kGameTypes, &GameTypeNames::value, g, &GameTypeNames::name,
+                std::string_view("eight"));
+}
+
+std::optional<GameType> gameTypeFromName(std::string_view name) {
+  return lookup(kGameTypes, &GameTypeNames::name, name, &GameTypeNames::value,
+                std::optional<GameType>());
 }
 
 }  // namespace ghostball::rules

@@ -1,7 +1,8 @@
 // The one name table of the game layer's enumerations: what the records, the protocol, the
-// tools and the viewer print for a ShotResult, an EndReason or a Ruleset, and how a name is read
-// back. Two spellings exist on purpose and only here: the records' and protocol's lower-case
-// keys ("ok_lost_turn") and FastFiz's identifiers ("SR_OK_LOST_TURN") that the tools print.
+// tools and the viewer print for a ShotResult, an EndReason, a Ruleset or a GameType, and how a
+// name is read back. Two spellings exist on purpose and only here: the records' and protocol's
+// lower-case keys ("ok_lost_turn") and FastFiz's identifiers ("SR_OK_LOST_TURN") that the tools
+// print.
 #pragma once
 
 #include <cstdint>
@@ -31,5 +32,8 @@ std::string_view endReasonName(EndReason r);           // "won", "time", "conces
 std::optional<EndReason> endReasonFromInt(std::int64_t value);
 std::string_view rulesetName(Ruleset r);  // "fastfiz", "bca"
 std::optional<Ruleset> rulesetFromName(std::string_view name);
+// The game's name in the records, the protocol and on every --game flag: "eight", "nine".
+std::string_view gameTypeName(GameType g);
+std::optional<GameType> gameTypeFromName(std::string_view name);
 
 }  // namespace ghostball::rules
