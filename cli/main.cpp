@@ -191,7 +191,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   match->add_option("--noise", match_o.noise, "FastFiz Gaussian noise factor (0: none)")
       ->capture_default_str();
-  match->add_option("--ruleset", match_o.ruleset, "fastfiz | bca")
+  match->add_option("--game", match_o.game, "eight | nine (8-ball or 9-ball)")
+      ->check(CLI::IsMember({"eight", "nine"}))
+      ->capture_default_str();
+  match->add_option("--ruleset", match_o.ruleset, "fastfiz | bca (bca: 8-ball only)")
       ->check(CLI::IsMember({"fastfiz", "bca"}))
       ->capture_default_str();
   match->add_option("--seed", match_o.seed, "Seed of the racks and the noise")

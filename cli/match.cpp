@@ -390,12 +390,13 @@ int runMatch(const MatchOptions& o) {
                                                      {"games", o.games},
                                                      {"clock", o.clock},
                                                      {"noise", noiseArg(o.noise)},
+                                                     {"game", o.game},
                                                      {"ruleset", o.ruleset},
                                                      {"seed", o.seed}});
     const std::int64_t match_id = created.at("match_id").get<std::int64_t>();
-    std::printf("match %lld: %s vs %s, %d game%s, clock %g s, noise factor %g\n",
+    std::printf("match %lld: %s vs %s, %d game%s of %s-ball, clock %g s, noise factor %g\n",
                 static_cast<long long>(match_id), names[0].c_str(), names[1].c_str(), o.games,
-                o.games == 1 ? "" : "s", o.clock, o.noise);
+                o.games == 1 ? "" : "s", o.game.c_str(), o.clock, o.noise);
 
     const bool tty = ::isatty(1) != 0;
     const double limit = o.timeout > 0.0 ? o.timeout

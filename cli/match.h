@@ -13,9 +13,10 @@ struct MatchOptions {
   int games = 2;
   std::string p1 = "greedy";
   std::string p2 = "greedy";
-  std::string db;        // empty: a temporary directory's match.db
-  double clock = 600.0;  // s per player per game (0: no limit)
-  double noise = 1.0;    // FastFiz Gaussian factor (0: none)
+  std::string db;              // empty: a temporary directory's match.db
+  double clock = 600.0;        // s per player per game (0: no limit)
+  double noise = 1.0;          // FastFiz Gaussian factor (0: none)
+  std::string game = "eight";  // eight | nine
   std::string ruleset = "fastfiz";
   std::uint64_t seed = 1;
   double timeout = 0.0;    // s for the whole match (0: games × 2 × clock + 60, or 1 h)

@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "cli/analyze.h"
 #include "physics/motion.h"
+#include "physics/rng.h"
+#include "rules/game.h"
+#include "rules/names.h"
+#include "rules/nine_ball.h"
 #include "server-sim/db.h"
 #include "server-sim/viewer/recorded_shot.h"
 
@@ -87,14 +92,38 @@ void drawTrajectories(TableSvg& svg, const ShotReplay& replay, double step_s) {
   }
 }
 
+namespace {
+
+// A 9-ball position: the lowest ball ringed, a caption line with it and the fouls in a row
+// (spec §10.5: the third loses).
+void markNineBall(TableSvg& svg, const rules::GameState& s) {
+  if (s.game_type != rules::GameType::kNineBall) return;
+  const physics::BallId lowest = rules::nine_ball::lowestBall(s.table);
+  svg.markLowest(lowest);
+  std::string line = "9-ball: ";
+  line += lowest == physics::kUnknownBall ? std::string("no object ball left")
+                                          : "lowest ball " + std::to_string(lowest);
+  line += ", fouls in a row: " + std::to_string(s.fouls) + " (to move), " +
+          std::to_string(s.fouls_opp) + " (opponent)";
+  if (s.turn_type == rules::TurnType::kNineBallFirstShot) line += ", push-out allowed";
+  if (s.turn_type == rules::TurnType::kNineBallPushOut) line += ", answer the push-out";
+  svg.caption(line);
+}
+
+}  // namespace
+
 CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
   auto* r = app.add_subcommand(
       "render", "SVG of a GameState (optionally a shot from it) or of a recorded game's shot");
   r->add_option("state", o.state, "FastFiz GameState string, or a file with one");
   r->add_option("--params", o.params, "Simulate this shot from STATE: \"a b theta phi v\"");
   r->add_option("--cue", o.cue, "Cue placement \"x y\" (m) if STATE needs one (default: as is)");
+  r->add_option("--game", o.game,
+                "eight | nine: without STATE, draw that game's rack; with it, STATE's game");
+  r->add_option("--seed", o.seed, "The rack's dither seed (with --game and no STATE)")
+      ->capture_default_str();
   r->add_option("--db", o.db, "The server's SQLite records");
-  r->add_option("--game", o.game, "Game id in --db");
+  r->add_option("--game-id", o.game_id, "Game id in --db");
   r->add_option("--shot", o.shot, "Shot number K in the game (from 1, as the viewer counts)");
   r->add_flag("--heat", o.heat, "Add the position rating heat map for the player to move");
   r->add_flag("--zones", o.zones, "Add the shape zones of the player to move (before the shot)");
@@ -110,26 +139,38 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   try {
     if (o.out.empty()) throw std::runtime_error("-o FILE is required (\"-\" for stdout)");
     if (!(o.cell >= 0.002 && o.cell <= 0.2)) throw std::runtime_error("--cell: 0.002 to 0.2 m");
+    std::optional<rules::GameType> game;
+    if (!o.game.empty()) {
+      game = rules::gameTypeFromName(o.game);
+      if (!game && o.game.find_first_not_of("0123456789") == std::string::npos)
+        throw std::runtime_error(
+            "--game names the game (eight or nine); a recorded game is "
+            "--game-id " +
+            o.game);
+      if (!game) throw std::runtime_error("--game: eight or nine, not '" + o.game + "'");
+    }
     TableSvg svg(o.px_per_m);
     if (!o.db.empty()) {
-      if (!o.state.empty() || !o.params.empty())
-        throw std::runtime_error("give either STATE [--params] or --db --game --shot, not both");
-      if (o.game <= 0 || o.shot <= 0)
-        throw std::runtime_error("--db needs --game ID and --shot K (from 1)");
+      if (!o.state.empty() || !o.params.empty() || game)
+        throw std::runtime_error(
+            "give either STATE [--params], --game, or --db --game-id --shot, not two of them");
+      if (o.game_id <= 0 || o.shot <= 0)
+        throw std::runtime_error("--db needs --game-id ID and --shot K (from 1)");
       if (!std::ifstream(o.db)) throw std::runtime_error("cannot open " + o.db);
       server::Db db(o.db);
-      auto rec = server::viewer::loadRecordedShot(db, o.game, o.shot);
+      auto rec = server::viewer::loadRecordedShot(db, o.game_id, o.shot);
       if (const auto* e = std::get_if<server::viewer::RecordError>(&rec))
         throw std::runtime_error(e->message);
       const auto& shot = std::get<server::viewer::RecordedShot>(rec);
       auto result = db.prepare(
           "SELECT s.result, a.name FROM shots s JOIN agents a ON a.id=s.agent_id "
           "WHERE s.game_id=?1 ORDER BY s.id LIMIT 1 OFFSET ?2");
-      result.args(o.game, o.shot - 1);
+      result.args(o.game_id, o.shot - 1);
       const bool has = result.step();
       if (o.heat) addHeat(svg, shot.before, o.cell);
       if (o.zones) addZones(svg, shot.before);
-      svg.caption("game " + std::to_string(o.game) + ", shot " + std::to_string(o.shot) +
+      markNineBall(svg, shot.before);
+      svg.caption("game " + std::to_string(o.game_id) + ", shot " + std::to_string(o.shot) +
                   (has ? " by " + result.text(1) + ": " + result.text(0) : std::string()));
       if (shot.ran) {
         const ShotReplay replay = rules::replayShot(shot.before, shot.executed, shot.ruleset);
@@ -145,8 +186,15 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         svg.caption("no physics: the submission was a decision, a concession or a timeout");
       }
     } else {
-      if (o.state.empty()) throw std::runtime_error("give a STATE, or --db --game --shot");
-      const rules::GameState state = loadGameState(o.state);
+      if (o.state.empty() && !game)
+        throw std::runtime_error("give a STATE, --game eight|nine, or --db --game-id --shot");
+      physics::Rng rack_rng(o.seed);
+      const rules::GameState state =
+          o.state.empty() ? rules::rackedState(*game, rack_rng) : loadGameState(o.state);
+      if (game && state.game_type != *game)
+        throw std::runtime_error("--game " + o.game + ", but STATE is " +
+                                 std::string(rules::gameTypeName(state.game_type)) + "-ball");
+      markNineBall(svg, state);
       if (o.heat) addHeat(svg, state, o.cell);
       if (o.zones) addZones(svg, state);
       if (!o.params.empty()) {

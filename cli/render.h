@@ -1,14 +1,17 @@
 // `ghostball render`: a picture of a position or of a recorded shot, as SVG (cli/table_svg.h).
 //
 //   ghostball render STATE [--params "a b theta phi v" [--cue "x y"]] [--heat] -o out.svg
-//   ghostball render --db games.db --game ID --shot K [--heat] -o out.svg
+//   ghostball render --game eight|nine [--seed N] -o rack.svg
+//   ghostball render --db games.db --game-id ID --shot K [--heat] -o out.svg
 //
 // STATE is a FastFiz GameState string or a file holding one; --params simulates that shot from
-// it. With --db, shot K (1-based, submission order, as the viewer numbers them) is simulated
-// again from its recorded state and executed parameters. Either way the picture shows the balls
-// before the strike, every moving ball's trajectory and where it came to rest. --heat adds the
-// pixelwise position rating (agent/position/pixel_rating.h) for the player to move; --zones
-// their shape zones (agent/position/shape_zones.h).
+// it. Without STATE, --game draws the game's racked state (the dither seeded by --seed); with
+// it, --game must name STATE's game. A 9-ball picture rings the lowest ball and captions it
+// with the fouls in a row. With --db, shot K (1-based, submission order, as the viewer numbers
+// them) is simulated again from its recorded state and executed parameters. Either way the picture
+// shows the balls before the strike, every moving ball's trajectory and where it came to rest.
+// --heat adds the pixelwise position rating (agent/position/pixel_rating.h) for the player to move;
+// --zones their shape zones (agent/position/shape_zones.h).
 #pragma once
 
 #include <cstdint>
@@ -24,12 +27,14 @@
 namespace ghostball::cli {
 
 struct RenderOptions {
-  std::string state;   // GameState string or file; used when db is empty
-  std::string params;  // "a b theta phi v" to simulate from `state`; empty: the position only
-  std::string cue;     // "x y" (m): the cue placement when the state requires one; default:
-                       // where the state has the cue ball
+  std::string state;       // GameState string or file; used when db is empty
+  std::string params;      // "a b theta phi v" to simulate from `state`; empty: the position only
+  std::string cue;         // "x y" (m): the cue placement when the state requires one; default:
+                           // where the state has the cue ball
+  std::string game;        // "eight" | "nine"; empty: STATE's own (a rack needs it)
+  std::uint64_t seed = 1;  // the rack's dither
   std::string db;
-  std::int64_t game = 0;
+  std::int64_t game_id = 0;
   std::int64_t shot = 0;
   bool heat = false;
   bool zones = false;

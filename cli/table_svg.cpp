@@ -252,7 +252,8 @@ void TableSvg::balls(const physics::TableState& table, physics::BallId called,
   for (const physics::Ball& b : table) {
     if (!physics::isInPlay(b.state)) continue;
     const std::string x = num(px(b.pos.x)), y = num(py(b.pos.y));
-    balls_ += "<g class=\"ball\" data-id=\"" + std::to_string(b.id) + "\">";
+    balls_ += "<g class=\"ball\" data-id=\"" + std::to_string(b.id) + "\"" +
+              (b.id == lowest_ ? " data-lowest=\"1\">" : ">");
     if (b.id >= 9 && b.id <= 15) {
       // A stripe: white ball, a coloured band through the middle (clipped to the ball).
       const std::string clip = "clip" + std::to_string(b.id);
@@ -273,6 +274,10 @@ void TableSvg::balls(const physics::TableState& table, physics::BallId called,
                 "\" fill=\"#fff\"/><text x=\"" + x + "\" y=\"" + num(py(b.pos.y) + 0.22 * r) +
                 "\" font-family=\"sans-serif\" font-weight=\"bold\" font-size=\"" + num(0.62 * r) +
                 "\" text-anchor=\"middle\">" + std::to_string(b.id) + "</text>";
+    }
+    if (b.id == lowest_) {
+      balls_ += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + num(r + 6) +
+                "\" fill=\"none\" stroke=\"#fff\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>";
     }
     if (b.id == called) {
       balls_ += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + num(r + 3) +

@@ -55,6 +55,9 @@ class TableSvg {
   // ring; `called_pocket` is highlighted.
   void balls(const physics::TableState& table, physics::BallId called = physics::kUnknownBall,
              physics::Pocket called_pocket = physics::Pocket::kUnknown);
+  // 9-ball: the ball to hit first gets a dashed white ring and data-lowest="1" (call before
+  // balls()).
+  void markLowest(physics::BallId ball) { lowest_ = ball; }
   void caption(const std::string& text);  // a line under the table
 
   std::string str() const;
@@ -69,6 +72,7 @@ class TableSvg {
   std::string heat_, zones_, limits_, candidates_, paths_, cue_path_, crossings_, rests_, balls_,
       caption_;
   physics::Pocket called_pocket_ = physics::Pocket::kUnknown;
+  physics::BallId lowest_ = physics::kUnknownBall;
   int caption_lines_ = 0;
 };
 

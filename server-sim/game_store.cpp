@@ -143,7 +143,7 @@ std::vector<std::int64_t> GameStore::matchIds(std::string_view status) {
 std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   auto s = db_->prepare(
       "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, secret, status, "
-      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
+      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), game_type "
       "FROM matches m WHERE id=?1");
   s.args(match_id);
   if (!s.step()) return std::nullopt;
@@ -165,6 +165,12 @@ std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   m.secret = *secret;
   out.status = s.text(9);
   out.games_done = static_cast<int>(s.integer(10));
+  const auto game = s.integer(11);
+  if (game != static_cast<int>(rules::GameType::kEightBall) &&
+      game != static_cast<int>(rules::GameType::kNineBall))
+    throw std::runtime_error("match " + std::to_string(match_id) + ": unknown game type " +
+                             std::to_string(game));
+  m.game = static_cast<rules::GameType>(game);
   s.run();
   return out;
 }
@@ -299,10 +305,14 @@ void GameStore::insertAgentIfNew(const std::string& name, const std::string& con
 
 std::optional<json> GameStore::matchStatus(std::int64_t match_id) {
   auto s = db_->prepare(
-      "SELECT status, games, secret, seed_commitment, seed_origin FROM matches WHERE id=?1");
+      "SELECT status, games, secret, seed_commitment, seed_origin, game_type FROM matches "
+      "WHERE id=?1");
   s.args(match_id);
   if (!s.step()) return std::nullopt;
-  json out{{"match_id", match_id}, {"status", s.text(0)}, {"games", s.integer(1)}};
+  json out{{"match_id", match_id},
+           {"status", s.text(0)},
+           {"games", s.integer(1)},
+           {"game", gameColumnName(s.integer(5))}};
   putSeedFields(out, s.text(0), s.text(2), s.text(3), s.text(4));
   s.run();
   json games = json::array();

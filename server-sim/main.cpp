@@ -40,6 +40,7 @@ namespace {
 
 struct MatchArgs {
   int games = 2;
+  std::string game = "eight";
   std::string ruleset = "fastfiz";
   std::string noise = "2 0.5 0.5 0.1 0.125 0.075";
   std::string noise2;
@@ -51,7 +52,9 @@ struct MatchArgs {
 
 void addMatchOptions(CLI::App* app, MatchArgs& m) {
   app->add_option("--games", m.games, "games per match")->check(CLI::Range(1, 100000));
-  app->add_option("--ruleset", m.ruleset, "fastfiz | bca")
+  app->add_option("--game", m.game, "eight | nine (8-ball or 9-ball)")
+      ->check(CLI::IsMember({"eight", "nine"}));
+  app->add_option("--ruleset", m.ruleset, "fastfiz | bca (bca: 8-ball only)")
       ->check(CLI::IsMember({"fastfiz", "bca"}));
   app->add_option("--noise", m.noise,
                   "FastFiz noise string for both players (\"1\": none, \"2 a b theta phi v\")");
@@ -67,11 +70,8 @@ void addMatchOptions(CLI::App* app, MatchArgs& m) {
 }
 
 json matchJson(const MatchArgs& m) {
-  json j{{"games", m.games},
-         {"ruleset", m.ruleset},
-         {"noise", m.noise},
-         {"clock", m.clock},
-         {"mode", m.mode}};
+  json j{{"games", m.games}, {"game", m.game},   {"ruleset", m.ruleset},
+         {"noise", m.noise}, {"clock", m.clock}, {"mode", m.mode}};
   if (m.seed_option != nullptr && m.seed_option->count() > 0) j["seed"] = m.seed;
   if (!m.noise2.empty()) j["noise2"] = m.noise2;
   return j;

@@ -62,7 +62,7 @@ NewGame newGame(const MatchSetup& match, int game_no) {
   g.player[0] = agent1_breaks ? match.agent[0] : match.agent[1];
   g.player[1] = agent1_breaks ? match.agent[1] : match.agent[0];
   physics::Rng rng(drawSeed(match.secret, Draw::kRack, game_no, 0, 0));
-  g.state = rules::rackedState(rules::GameType::kEightBall, rng);
+  g.state = rules::rackedState(match.game, rng);
   g.state.time_left = g.state.time_left_opp = match.clock;
   return g;
 }

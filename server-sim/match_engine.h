@@ -39,9 +39,10 @@ struct MatchSetup {
   std::int64_t id = 0;
   std::int64_t agent[2] = {0, 0};  // agent1, agent2
   int games = 0;
-  rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
-  physics::Noise noise[2];  // agent1's, agent2's
-  double clock = 0.0;       // s per player per game; 0: no limit
+  rules::GameType game = rules::GameType::kEightBall;
+  rules::Ruleset ruleset = rules::Ruleset::kFastFiz;  // 8-ball only
+  physics::Noise noise[2];                            // agent1's, agent2's
+  double clock = 0.0;                                 // s per player per game; 0: no limit
   MatchMode mode = MatchMode::kNormal;
   MatchSecret secret{};  // seeds every rack and noise draw (match_secret.h)
 };

@@ -60,6 +60,10 @@ MatchSpec matchSpecFromJson(const json& a) {
       if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
         throw std::invalid_argument("games: an integer 1..100000");
       m.games = v.get<int>();
+    } else if (k == "game") {
+      auto g = v.is_string() ? rules::gameTypeFromName(v.get<std::string>()) : std::nullopt;
+      if (!g) throw std::invalid_argument("game: eight or nine");
+      m.game = *g;
     } else if (k == "ruleset") {
       auto r = v.is_string() ? rules::rulesetFromName(v.get<std::string>()) : std::nullopt;
       if (!r) throw std::invalid_argument("ruleset: fastfiz or bca");
@@ -87,7 +91,15 @@ MatchSpec matchSpecFromJson(const json& a) {
   if ((!m.agent1.id && m.agent1.name.empty()) || (!m.agent2.id && m.agent2.name.empty()))
     throw std::invalid_argument("two agents are required (agents: [a, b])");
   if (m.agent1 == m.agent2) throw std::invalid_argument("an agent cannot play itself");
+  if (m.game == rules::GameType::kNineBall && m.ruleset != rules::Ruleset::kFastFiz)
+    throw std::invalid_argument("ruleset: 9-ball has only the fastfiz ruleset");
   return m;
+}
+
+std::string_view gameColumnName(std::int64_t game_type) {
+  return game_type == static_cast<int>(rules::GameType::kNineBall)
+             ? rules::gameTypeName(rules::GameType::kNineBall)
+             : rules::gameTypeName(rules::GameType::kEightBall);
 }
 
 void putSeedFields(json& out, std::string_view status, const std::string& secret_hex,
@@ -107,12 +119,12 @@ std::int64_t insertMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provi
   const MatchSecret secret = spec.seed ? pinnedSecret(*spec.seed) : randomSecret();
   db.prepare(
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
-        "clock, mode, status, created_at, secret, seed_commitment, seed_origin) "
-        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13)")
+        "clock, mode, status, created_at, secret, seed_commitment, seed_origin, game_type) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13, ?14)")
       .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
             matchModeName(spec.mode), nowEpoch(), secretHex(secret), commitmentHex(secret),
-            spec.seed ? "pinned" : "secret")
+            spec.seed ? "pinned" : "secret", static_cast<int>(spec.game))
       .run();
   return db.lastInsertId();
 }
@@ -179,7 +191,7 @@ json results(Db& db, std::optional<std::int64_t> match_id,
     auto m = db.prepare(
         "SELECT status, games, agent1, agent2, mode, "
         "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), "
-        "secret, seed_commitment, seed_origin FROM matches m WHERE id=?1");
+        "secret, seed_commitment, seed_origin, game_type FROM matches m WHERE id=?1");
     m.args(mid);
     if (!m.step()) continue;
     const auto a1 = m.integer(2), a2 = m.integer(3);
@@ -187,6 +199,7 @@ json results(Db& db, std::optional<std::int64_t> match_id,
                {"status", m.text(0)},
                {"games", m.integer(1)},
                {"games_done", m.integer(5)},
+               {"game", gameColumnName(m.integer(9))},
                {"mode", m.text(4)},
                {"agent1", agentName(db, a1)},
                {"agent2", agentName(db, a2)}};
@@ -259,7 +272,7 @@ std::optional<json> exportGame(Db& db, std::int64_t game_id) {
   auto g = db.prepare(
       "SELECT g.match_id, g.game_no, g.player1, g.player2, g.status, g.winner, g.end_reason, "
       "g.started_at, g.ended_at, m.ruleset, m.noise1, m.noise2, m.clock, m.mode, m.status, "
-      "m.agent1, m.secret, m.seed_commitment, m.seed_origin "
+      "m.agent1, m.secret, m.seed_commitment, m.seed_origin, m.game_type "
       "FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
   g.args(game_id);
   if (!g.step()) return std::nullopt;
@@ -275,6 +288,7 @@ std::optional<json> exportGame(Db& db, std::int64_t game_id) {
            {"end_reason", g.isNull(6) ? json(nullptr) : json(g.integer(6))},
            {"started_at", g.real(7)},
            {"ended_at", g.isNull(8) ? json(nullptr) : json(g.real(8))},
+           {"game", gameColumnName(g.integer(19))},
            {"ruleset", g.text(9)},
            {"noise_player1", p1_is_agent1 ? g.text(10) : g.text(11)},
            {"noise_player2", p1_is_agent1 ? g.text(11) : g.text(10)},

@@ -45,7 +45,8 @@ struct MatchSpec {
   AgentRef agent1;
   AgentRef agent2;
   int games = 2;
-  rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
+  rules::GameType game = rules::GameType::kEightBall;
+  rules::Ruleset ruleset = rules::Ruleset::kFastFiz;  // 8-ball only (bca has no 9-ball)
   physics::Noise noise1 = physics::Noise::fastfiz();  // agent1's
   physics::Noise noise2 = physics::Noise::fastfiz();  // agent2's
   double clock = 600.0;                               // s per player per game; 0: no limit
@@ -56,9 +57,13 @@ struct MatchSpec {
   std::optional<std::int64_t> tournament_id;
 };
 
+// The name of a matches.game_type value ("eight", "nine"; what FastFiz's Factory reads, §12).
+std::string_view gameColumnName(std::int64_t game_type);
+
 // Parses admin arguments (JSON object: agent1, agent2 or agents [a, b] — each an id or
-// "name[:config]" —, games, ruleset, noise (FastFiz noise string or a factor number), noise2,
-// clock, mode, seed). Throws std::invalid_argument with a message on bad input.
+// "name[:config]" —, games, game ("eight" | "nine"), ruleset, noise (FastFiz noise string or a
+// factor number), noise2, clock, mode, seed). Throws std::invalid_argument with a message on bad
+// input.
 MatchSpec matchSpecFromJson(const nlohmann::json& args);
 
 // A match's seed as anybody may see it (issue 15): seed_commitment, seed_origin and seed_pinned

@@ -260,9 +260,10 @@ void Server::startMatch(std::int64_t match_id) {
   }
   if (stored->status == "scheduled") {
     const MatchSetup& m = stored->setup;
-    spdlog::info("match {} start: agent {} vs agent {}, {} games, {} rules, clock {} s, {}",
-                 match_id, m.agent[0], m.agent[1], m.games, rules::rulesetName(m.ruleset), m.clock,
-                 matchModeName(m.mode));
+    spdlog::info(
+        "match {} start: agent {} vs agent {}, {} games of {}-ball, {} rules, clock {} s, {}",
+        match_id, m.agent[0], m.agent[1], m.games, rules::gameTypeName(m.game),
+        rules::rulesetName(m.ruleset), m.clock, matchModeName(m.mode));
   }
   if (finished) return;
   matches_[match_id] = match;

@@ -62,7 +62,7 @@ set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-unin
 # its SVG read back by xmllint, compared with the records of a game it plays).
 add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_test.cpp
   http_server_test.cpp render_test.cpp viewer_replay_test.cpp game_store_test.cpp engine_identity_test.cpp
-  fair_play_test.cpp seed_reveal_test.cpp server_access_test.cpp)
+  fair_play_test.cpp seed_reveal_test.cpp server_access_test.cpp server_nine_ball_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_bot
   ghostball_agent_client

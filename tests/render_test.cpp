@@ -174,7 +174,7 @@ TEST_CASE("render: a recorded shot shows its balls and trajectories ending where
     }
 
     const fs::path svg = tmp.path / ("shot" + std::to_string(k) + ".svg");
-    const Run r = run(kCli + " render --db " + db_path.string() + " --game 1 --shot " +
+    const Run r = run(kCli + " render --db " + db_path.string() + " --game-id 1 --shot " +
                       std::to_string(k) + " -o " + svg.string());
     INFO("shot " << k << ": " << r.output);
     REQUIRE(r.status == 0);
@@ -200,6 +200,55 @@ TEST_CASE("render: a recorded shot shows its balls and trajectories ending where
   CHECK(compared >= 6);
 }
 
+TEST_CASE("render: --game nine draws the 9-ball rack with the lowest ball ringed",
+          "[render][nine]") {
+  if (run("xmllint --version").status != 0) FAIL("xmllint is missing (scripts/setup.sh)");
+  TempDir tmp;
+  const fs::path svg = tmp.path / "nine.svg";
+  const Run r = run(kCli + " render --game nine --seed 4 -o " + svg.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // The rack of spec §9 drawn where rackedState(GT_NINEBALL) with the same seed puts it: ten
+  // balls, and only the 1 (the lowest) marked as the ball to hit first.
+  CHECK(countBalls(svg) == 10);
+  physics::Rng rng(4);
+  const rules::GameState rack = rules::rackedState(rules::GameType::kNineBall, rng);
+  const auto attr = [&](int id, const char* name) {
+    const std::string v = xpath(svg, "//*[local-name()='g'][@data-id='" + std::to_string(id) +
+                                         "']/*[local-name()='circle'][1]/@" + name);
+    std::smatch m;
+    REQUIRE(std::regex_search(v, m, std::regex(R"re("([-0-9.]+)")re")));
+    return std::stod(m[1]);
+  };
+  for (const physics::Ball& b : rack.table) {
+    INFO("ball " << int(b.id));
+    CHECK(std::abs(attr(b.id, "cx") - pxOf(b.pos.x)) < 0.01);
+    CHECK(std::abs(attr(b.id, "cy") - pyOf(b.pos.y)) < 0.01);
+  }
+  CHECK(xpath(svg, "//*[local-name()='g'][@data-lowest='1']/@data-id") == " data-id=\"1\"\n");
+  // A 9-ball state given as STATE: the lowest ball after the 1 and 2 are down is the 3.
+  rules::GameState later = rack;
+  later.turn_type = rules::TurnType::kNormal;
+  later.table.balls[1].state = physics::BallState::kPocketedSW;
+  later.table.balls[2].state = physics::BallState::kPocketedNE;
+  later.fouls_opp = 2;
+  const fs::path state = tmp.path / "later.txt";
+  std::ofstream(state) << rules::formatGameState(later) << "\n";
+  const fs::path svg2 = tmp.path / "later.svg";
+  REQUIRE(run(kCli + " render " + state.string() + " -o " + svg2.string()).status == 0);
+  CHECK(xpath(svg2, "//*[local-name()='g'][@data-lowest='1']/@data-id") == " data-id=\"3\"\n");
+  CHECK(xpath(svg2, "//*[local-name()='text']").find("fouls in a row: 0 (to move), 2 (opponent)") !=
+        std::string::npos);
+  // An 8-ball picture marks no lowest ball, and --game must agree with STATE's game.
+  const fs::path eight = tmp.path / "eight.svg";
+  REQUIRE(run(kCli + " render --game eight -o " + eight.string()).status == 0);
+  CHECK(xpath(eight, "//*[local-name()='g'][@data-lowest='1']") == "");
+  const Run disagree =
+      run(kCli + " render " + state.string() + " --game eight -o " + eight.string());
+  CHECK(disagree.status == 1);
+  CHECK(disagree.output.find("STATE is nine-ball") != std::string::npos);
+}
+
 TEST_CASE("render: bad input is a clear error, not a crash", "[render]") {
   TempDir tmp;
   const std::string out = " -o " + (tmp.path / "x.svg").string();
@@ -207,10 +256,14 @@ TEST_CASE("render: bad input is a clear error, not a crash", "[render]") {
   CHECK(garbage.status == 1);
   CHECK(garbage.output.find("bad game state") != std::string::npos);
   const Run no_db =
-      run(kCli + " render --db " + (tmp.path / "none.db").string() + " --game 1 --shot 1" + out);
+      run(kCli + " render --db " + (tmp.path / "none.db").string() + " --game-id 1 --shot 1" + out);
   CHECK(no_db.status == 1);
   CHECK(no_db.output.find("cannot open") != std::string::npos);
   const Run params = run(kCli + " render 'x' --params '1 2'" + out);
   CHECK(params.status == 1);
+  // --game names the game now; a game id there says where it went.
+  const Run old_flag = run(kCli + " render --db x.db --game 1 --shot 1" + out);
+  CHECK(old_flag.status == 1);
+  CHECK(old_flag.output.find("--game-id 1") != std::string::npos);
   CHECK_FALSE(fs::exists(tmp.path / "x.svg"));
 }

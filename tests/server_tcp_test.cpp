@@ -22,38 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-struct TestServer {
-  server::Server server;
-  explicit TestServer(const std::string& tag, std::string db = {})
-      : server(options(db.empty() ? tempDb(tag) : std::move(db))) {
-    spdlog::set_level(spdlog::level::err);
-    auto e = server.start();
-    REQUIRE_FALSE(e.has_value());
-  }
-  static server::ServerOptions options(std::string db) { return testServerOptions(db); }
-  std::uint16_t port() const { return server.port(); }
-  // The agents named in `args` that do not exist yet are created with the bots' password "pw".
-  std::int64_t match(json args) {
-    withBotPasswords(args);
-    auto r = server.admin("create_match", args);
-    REQUIRE(r.ok());
-    return r.value()["match_id"].get<std::int64_t>();
-  }
-  json status(std::int64_t match_id) {
-    auto r = server.admin("match_status", json{{"match_id", match_id}});
-    REQUIRE(r.ok());
-    return r.value();
-  }
-  bool waitFinished(std::int64_t match_id, std::chrono::seconds limit = 60s) {
-    const auto until = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < until) {
-      if (status(match_id)["status"] == "finished") return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
-  }
-};
-
 std::shared_ptr<Bot> bot(IoThread& io, std::uint16_t port, const std::string& name,
                          BotBehaviour b = BotBehaviour::kRandom, std::uint64_t seed = 1) {
   BotOptions o;

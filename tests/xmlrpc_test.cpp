@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include <cctype>
+#include <cmath>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -14,6 +16,8 @@
 #include <xmlrpc-c/base.hpp>
 #include <xmlrpc-c/xml.hpp>
 
+#include "physics/constants.h"
+#include "rules/game_codec.h"
 #include "server-sim/db.h"
 #include "xmlrpc_test_support.h"
 
@@ -497,4 +501,51 @@ TEST_CASE("xmlrpc: scheduled agents cannot be claimed through get_shot(id, anyth
   // Nor by registering under the scheduled name first.
   const auto r = c.post(call("register_agent", str("hj1") + str("") + str("first") + str("")));
   CHECK(compact(r.body()) == value("<string>Bad password</string>"));
+}
+
+TEST_CASE("xmlrpc: api.pl hands out 9-ball states as FastFiz encodes them", "[xmlrpc][nine]") {
+  ServerProcess server("nine");
+  REQUIRE(server.http_port > 0);
+  HttpClient c(server.http_port);
+  const long a1 = registerAgent(c, "nz1", "pw1");
+  REQUIRE(a1 > 0);
+  REQUIRE(registerAgent(c, "nz2", "pw2") > 0);
+  REQUIRE(server.admin({"create-match", "--db", server.db, "--game", "nine", "--games", "1",
+                        "--clock", "60", "nz1", "nz2"}) == 0);
+  std::string shot;
+  for (int i = 0; i < 500 && shot.find("<boolean>1</boolean>") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(20ms);
+    shot = compact(c.post(call("get_shot", i4(a1) + str("pw1"))).body());
+  }
+  INFO(shot);
+  std::smatch m;
+  REQUIRE(std::regex_search(
+      shot, m, std::regex("<member><name>state_info</name><value><string>([^<]*)</string>")));
+  const std::string state_info = m[1];
+  // §12's server encoding with gametype 2 (§10.5): TT_BREAK, the clocks, player A, the rack's
+  // ten balls in its vector order (§9: 0, 1, 2, 3, 4, 9, 5, 6, 7, 8), then the two foul
+  // counters where 8-ball has open and solids.
+  std::istringstream tokens(state_info);
+  std::vector<std::string> t{std::istream_iterator<std::string>(tokens), {}};
+  REQUIRE(t.size() == 5 + 1 + 10 * 5 + 2);
+  CHECK(t[0] == "2");
+  CHECK(t[1] == "4");
+  CHECK(t[4] == "1");
+  CHECK(t[5] == "10");
+  CHECK(state_info.find(" 10  0.028575 ") != std::string::npos);
+  const int ids[10] = {0, 1, 2, 3, 4, 9, 5, 6, 7, 8};
+  for (int k = 0; k < 10; ++k) CHECK(t[6 + 5 * k + 2] == std::to_string(ids[k]));
+  CHECK(t[56] == "0");
+  CHECK(t[57] == "0");
+  // FastFiz's parser (GameState::Factory, §12) reads it; the 9 sits in the diamond's middle.
+  const auto parsed = ghostball::rules::parseGameState(state_info);
+  REQUIRE(parsed.ok());
+  CHECK(parsed.value().game_type == ghostball::rules::GameType::kNineBall);
+  CHECK(parsed.value().turn_type == ghostball::rules::TurnType::kBreak);
+  const auto* nine = parsed.value().table.find(9);
+  const auto* one = parsed.value().table.find(1);
+  REQUIRE(nine != nullptr);
+  REQUIRE(one != nullptr);
+  CHECK(std::abs(nine->pos.x - ghostball::physics::kTableWidth / 2.0) < 0.005);
+  CHECK(nine->pos.y < one->pos.y - 0.09);  // two rows behind the 1 on the foot spot
 }

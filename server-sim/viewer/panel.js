@@ -7,6 +7,24 @@ const TURN_TYPES = ["normal", "ball in hand", "behind the line", "reserved", "br
 const DECISIONS = ["none", "keep shooting", "re-rack", "re-rack, opponent shoots", "concede",
   "push out"];
 
+const GAME_NAMES = { eight: "8-ball", nine: "9-ball" };
+
+// 9-ball: the lowest object ball of a recorded state (the one to hit first, spec §10.5).
+const lowestOf = (state) => {
+  const ids = state.balls.filter((b) => b[0] > 0 && b[1] >= 1 && b[1] <= 4).map((b) => b[0]);
+  return ids.length ? Math.min(...ids) : null;
+};
+
+// How a finished game ended, in words. A 9-ball game lost on a foul ended on the third foul in a
+// row (the referee's only losing foul, spec §10.5).
+function endText(g) {
+  const last = g.shots[g.shots.length - 1];
+  if (g.game === "nine" && last && last.foul && g.winner !== null && g.winner !== last.agent_id) {
+    return "three fouls in a row";
+  }
+  return g.end_reason;
+}
+
 const fmt = (v, d = 3) => (v === null || v === undefined ? "–" : Number(v).toFixed(d));
 
 // The game, the clocks, shot k's facts, parameters and events (those up to t marked past).
@@ -16,9 +34,9 @@ export function drawPanel(g, k, t, replay) {
   const stateBySeq = (seq) => g.states.find((s) => s.seq === seq) ?? null;
   const playerName = (agentId) => g.players.find((q) => q.agent_id === agentId)?.name ?? `agent ${agentId}`;
   $("game-title").textContent =
-    `Game ${g.game_id} (match ${g.match_id}, game ${g.game_no + 1}): ` +
+    `Game ${g.game_id} (match ${g.match_id}, game ${g.game_no + 1}, ${GAME_NAMES[g.game] ?? g.game}): ` +
     `${g.players[0].name} vs ${g.players[1].name} — ${g.status}` +
-    (g.status === "finished" ? `, winner ${g.winner ? playerName(g.winner) : "none"} (${g.end_reason})` : "");
+    (g.status === "finished" ? `, winner ${g.winner ? playerName(g.winner) : "none"} (${endText(g)})` : "");
   const s = shot(k);
   const pre = s ? stateBySeq(s.seq) : g.states[g.states.length - 1];
   const clocks = $("clocks");
@@ -35,8 +53,16 @@ export function drawPanel(g, k, t, replay) {
       clocks.append(div);
     });
     const tt = document.createElement("div");
-    tt.textContent = `turn: ${TURN_TYPES[pre.turn_type] ?? pre.turn_type}` +
-      (pre.open_table ? ", open table" : `, shooter has ${pre.solids ? "solids" : "stripes"}`);
+    const turn = `turn: ${TURN_TYPES[pre.turn_type] ?? pre.turn_type}`;
+    if (g.game === "nine") {
+      const lowest = lowestOf(pre);
+      tt.textContent = `${turn}, lowest ball ${lowest ?? "none"}, ` +
+        `fouls in a row: ${pre.fouls} (to shoot) / ${pre.fouls_opp}`;
+      tt.id = "nine-ball-turn";
+    } else {
+      tt.textContent = turn +
+        (pre.open_table ? ", open table" : `, shooter has ${pre.solids ? "solids" : "stripes"}`);
+    }
     clocks.append(tt);
   }
   $("shot-title").textContent = s ? `Shot ${k} of ${g.shots.length}` : "No shot yet";
@@ -56,8 +82,16 @@ export function drawPanel(g, k, t, replay) {
     facts.append(dt, dd);
   };
   add("shooter", playerName(s.agent_id));
-  add("called", s.ball === 16 ? "no call (safety)" : `ball ${s.ball} in ${s.pocket}`);
+  if (g.game === "nine") add("called", "no call in 9-ball");
+  else add("called", s.ball === 16 ? "no call (safety)" : `ball ${s.ball} in ${s.pocket}`);
   if (s.decision) add("decision", DECISIONS[s.decision] ?? s.decision);
+  const played = stateBySeq(s.seq);
+  // 9-ball's push-out (spec §10.5): a shot on the first shot after the break with the push-out
+  // decision waives the contact rules; the answer to it is a decision turn.
+  if (g.game === "nine" && played && played.turn_type === 8 && s.decision === 5) add("push-out", "yes");
+  if (g.game === "nine" && played && played.turn_type === 9) {
+    add("push-out answer", s.decision === 5 ? "hands the table back" : "plays on");
+  }
   add("result", s.result, s.foul ? "foul" : "");
   if (s.foul) add("foul", "yes", "foul");
   if (next && next.to_move !== null && next.to_move !== s.agent_id) {
@@ -113,7 +147,7 @@ export function drawMatchList(matches, currentId) {
   if (!matches.length) nav.textContent = "no matches recorded yet";
   for (const m of matches) {
     const h = document.createElement("h3");
-    h.textContent = `Match ${m.match_id}: ${m.agent1} vs ${m.agent2} (${m.status})`;
+    h.textContent = `Match ${m.match_id}: ${m.agent1} vs ${m.agent2} (${GAME_NAMES[m.game] ?? m.game}, ${m.status})`;
     const ul = document.createElement("ul");
     for (const g of m.game_list) {
       const li = document.createElement("li");

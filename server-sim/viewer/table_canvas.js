@@ -61,8 +61,20 @@ function pockets() {
     ["E", W, L / 2, sd], ["SE", W, 0, c]];
 }
 
-function drawBall(ctx, id, x, y, ring) {
+function drawBall(ctx, id, x, y, ring, lowest) {
   drawBallPx(ctx, id, ...toPx(ctx.canvas, x, y), ring);
+  if (lowest) {
+    // 9-ball: the ball the shooter must hit first, a dashed white ring outside the call's ring.
+    const [px, py] = toPx(ctx.canvas, x, y);
+    ctx.strokeStyle = "#fff";
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    ctx.arc(px, py, BALL_RADIUS * scale(ctx.canvas) + 6, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.lineWidth = 1;
+  }
 }
 
 function drawBallPx(ctx, id, px, py, ring) {
@@ -129,8 +141,8 @@ function drawTraces(ctx, replay, t) {
 
 // Draws the table, the trajectories of `replay` up to t (s), the balls (rows [id, state, x, y,
 // ...]) and, at the strike, the aim of `shot`. Returns the balls drawn on the cloth as
-// [{id, state, x, y}] (pocketed ones sit in the bottom rail).
-export function drawScene(c, { balls, replay, t, shot }) {
+// [{id, state, x, y}] (pocketed ones sit in the bottom rail). `lowest` (9-ball) is ringed.
+export function drawScene(c, { balls, replay, t, shot, lowest }) {
   const ctx = c.getContext("2d");
   ctx.clearRect(0, 0, c.width, c.height);
   drawTable(ctx, shot?.pocket);
@@ -140,7 +152,7 @@ export function drawScene(c, { balls, replay, t, shot }) {
   for (const b of balls) {
     const [id, state, x, y] = b;
     if (isInPlay(state)) {
-      drawBall(ctx, id, x, y, shot && shot.ball === id && t === 0);
+      drawBall(ctx, id, x, y, shot && shot.ball === id && t === 0, id === lowest);
       drawn.push({ id, state, x, y });
     } else if (isPocketed(state)) {
       // Pocketed balls line up in the bottom rail, in table order.

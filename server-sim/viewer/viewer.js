@@ -4,7 +4,7 @@
 //
 // window.ghostballViewer is the hook the browser test drives: goto(k, t), drawnBalls(),
 // positionsAt(k, t), and the load timings.
-import { ballsAt } from "./motion.js";
+import { ballsAt, isInPlay } from "./motion.js";
 import { drawMatchList, drawPanel } from "./panel.js";
 import { drawScene, toPx } from "./table_canvas.js";
 
@@ -75,11 +75,23 @@ function currentBalls() {
 
 const canvas = () => $("table");
 
+// 9-ball: the lowest object ball on the table the shot is played on (spec §10.5), or null.
+function lowestBall() {
+  if (!view.game || view.game.game !== "nine") return null;
+  const s = shot(view.k);
+  const states = view.game.states;
+  const pre = s ? states.find((q) => q.seq === s.seq) : states[states.length - 1];
+  const ids = (pre?.balls ?? []).filter((b) => b[0] > 0 && isInPlay(b[1])).map((b) => b[0]);
+  return ids.length ? Math.min(...ids) : null;
+}
+
 function draw() {
   const c = canvas();
   const s = shot(view.k);
   const replay = s ? view.replays.get(view.k) : null;
-  view.drawn = drawScene(c, { balls: currentBalls(), replay, t: view.t, shot: s });
+  const lowest = lowestBall();
+  view.drawn = drawScene(c, { balls: currentBalls(), replay, t: view.t, shot: s, lowest });
+  c.dataset.lowest = lowest === null ? "" : String(lowest);
   c.dataset.gameId = String(view.gameId ?? "");
   c.dataset.shot = String(view.k);
   c.dataset.time = view.t.toFixed(6);

@@ -61,7 +61,7 @@ class Api {
     json out{{"matches", json::array()}};
     auto m = db.prepare(
         "SELECT m.id, a1.name, a2.name, m.games, m.status, m.ruleset, m.clock, m.noise1, "
-        "m.noise2, m.tournament_id, m.secret, m.seed_commitment, m.seed_origin "
+        "m.noise2, m.tournament_id, m.secret, m.seed_commitment, m.seed_origin, m.game_type "
         "FROM matches m JOIN agents a1 ON a1.id=m.agent1 "
         "JOIN agents a2 ON a2.id=m.agent2 ORDER BY m.id");
     while (m.step()) {
@@ -70,6 +70,7 @@ class Api {
                  {"agent2", m.text(2)},
                  {"games", m.integer(3)},
                  {"status", m.text(4)},
+                 {"game", gameColumnName(m.integer(13))},
                  {"ruleset", m.text(5)},
                  {"clock", m.real(6)},
                  {"noise1", m.text(7)},
@@ -105,7 +106,7 @@ class Api {
     auto g = db.prepare(
         "SELECT g.match_id, g.game_no, g.status, g.winner, g.end_reason, g.player1, g.player2, "
         "p1.name, p2.name, m.ruleset, m.clock, m.mode, m.agent1, m.noise1, m.noise2, m.status, "
-        "m.secret, m.seed_commitment, m.seed_origin "
+        "m.secret, m.seed_commitment, m.seed_origin, m.game_type "
         "FROM games g JOIN matches m ON m.id=g.match_id JOIN agents p1 ON p1.id=g.player1 "
         "JOIN agents p2 ON p2.id=g.player2 WHERE g.id=?1");
     g.args(id);
@@ -123,6 +124,7 @@ class Api {
                                       {{"agent_id", g.integer(6)},
                                        {"name", g.text(8)},
                                        {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
+             {"game", gameColumnName(g.integer(19))},
              {"ruleset", g.text(9)},
              {"clock", g.real(10)},
              {"mode", g.text(11)},
@@ -147,6 +149,8 @@ class Api {
                                {"cur_player_started", state["cur_player_started"]},
                                {"open_table", state["open_table"]},
                                {"solids", state["solids"]},
+                               {"fouls", state["fouls"]},
+                               {"fouls_opp", state["fouls_opp"]},
                                {"balls", std::move(balls)},
                                {"created_at", s.real(6)}});
     }

@@ -115,6 +115,9 @@ try {
   // the match secret, so racks and noise are the same every run).
   run(args.cli, ["match", "--games", "1", "--p1", "random", "--p2", "random", "--seed", "3",
     "--db", db, "--server-bin", args.server, "--agent-bin", args.agent]);
+  // And a 9-ball game on the same file (the page draws the lowest ball, the fouls in a row).
+  run(args.cli, ["match", "--games", "1", "--game", "nine", "--p1", "random", "--p2", "random",
+    "--seed", "5", "--db", db, "--server-bin", args.server, "--agent-bin", args.agent]);
 
   const portFile = join(work, "http.port");
   const protoPortFile = join(work, "proto.port");
@@ -125,7 +128,7 @@ try {
   base = `http://127.0.0.1:${port}`;
 
   const { body: list } = await api("/api/matches");
-  const games = list.matches.flatMap((m) => m.game_list);
+  const games = list.matches.filter((m) => m.game === "eight").flatMap((m) => m.game_list);
   const big = games.reduce((a, g) => (g.submissions > (a?.submissions ?? -1) ? g : a), null);
   check(big && big.submissions >= 100, `a recorded game with ≥ 100 shots (game ${big?.game_id}: ${big?.submissions})`);
   const { body: game } = await api(`/api/games/${big.game_id}`);
@@ -259,6 +262,42 @@ try {
   check(playing.playing && playing.k === K && playing.t > 0.5 && playing.t < 1.5,
     `play advances shot ${K} in real time (t = ${playing.t.toFixed(3)} s after 1 s, ${f1 - f0} frames)`);
   await page.evaluate(() => window.ghostballViewer.pause());
+
+  // 9-ball: the match list and the title name the game; at every shot the canvas rings the
+  // lowest object ball of the state the shot was played on (computed here from the records),
+  // and the panel shows the fouls in a row the records hold for that state.
+  const nineMatch = list.matches.find((m) => m.game === "nine");
+  check(nineMatch && nineMatch.game_list.length === 1 && nineMatch.game_list[0].status === "finished",
+    `/api/matches lists the 9-ball match with its game finished (${JSON.stringify(nineMatch?.game_list)})`);
+  const { body: nine } = await api(`/api/games/${nineMatch.game_list[0].game_id}`);
+  check(nine.game === "nine" && nine.states.every((s) => Number.isInteger(s.fouls) && Number.isInteger(s.fouls_opp)),
+    "/api/games/ID of the 9-ball game: game nine, every state with its fouls in a row");
+  await page.evaluate((id) => window.ghostballViewer.loadGame(id, 1), nine.game_id);
+  let lowestOk = 0;
+  let foulsOk = 0;
+  const nineShots = nine.shots.filter((s, i) => i < 40);
+  for (const s of nineShots) {
+    const pre = nine.states.find((q) => q.seq === s.seq);
+    const objects = pre.balls.filter((b) => b[0] > 0 && b[1] >= 1 && b[1] <= 4).map((b) => b[0]);
+    const want = objects.length ? String(Math.min(...objects)) : "";
+    await page.evaluate((k) => window.ghostballViewer.goto(k, 0), s.k);
+    const shown = await page.evaluate(() => ({
+      lowest: document.getElementById("table").dataset.lowest,
+      turn: document.getElementById("nine-ball-turn")?.textContent ?? "",
+    }));
+    if (shown.lowest === want) lowestOk += 1;
+    else console.log(`  9-ball shot ${s.k}: ringed ${shown.lowest}, lowest on the table ${want}`);
+    if (shown.turn.includes(`lowest ball ${want}`) && shown.turn.includes(`fouls in a row: ${pre.fouls} (to shoot) / ${pre.fouls_opp}`)) foulsOk += 1;
+    else console.log(`  9-ball shot ${s.k}: panel "${shown.turn}", records fouls ${pre.fouls}/${pre.fouls_opp}`);
+  }
+  check(nineShots.length > 0 && lowestOk === nineShots.length,
+    `9-ball: the canvas rings the lowest ball at ${lowestOk} of ${nineShots.length} shots`);
+  check(nineShots.length > 0 && foulsOk === nineShots.length,
+    `9-ball: the panel shows the lowest ball and the recorded fouls in a row at ${foulsOk} of ${nineShots.length} shots`);
+  const title = await page.evaluate(() => document.getElementById("game-title").textContent);
+  check(title.includes("9-ball"), `9-ball: the game title names the game (${title})`);
+  const ninePath = join(outDir, "viewer-nine-ball.png");
+  await page.screenshot({ path: ninePath });
 
   // A game in progress: schedule a match on the running server's file, let agent 1 play until
   // it is agent 2's turn, open the viewer on it, then start agent 2: the page follows.
