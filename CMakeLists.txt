@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GHOSTBALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GHOSTBALL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
+option(GHOSTBALL_PYTHON "Build the Python package in python/ (pybind11, /usr/bin/python3)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -50,6 +51,9 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(GHOSTBALL_PYTHON AND NOT GHOSTBALL_FUZZ)
+  add_subdirectory(python)
+endif()
 add_subdirectory(bench)
 
 # The include graph (cmake/include_graph.cmake), checked by the ctest build_includes_follow_links.

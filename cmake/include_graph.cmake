@@ -30,6 +30,11 @@ endfunction()
 # The usage requirements `target` passes on: itself and its INTERFACE links, transitively
 # ($<LINK_ONLY:…> entries are a static library's private links and pass no headers).
 function(_ghostball_public_closure target out)
+  # A position-independent twin (python/CMakeLists.txt) passes on what its original does.
+  get_target_property(twin_of ${target} GHOSTBALL_TWIN_OF)
+  if(twin_of)
+    set(target ${twin_of})
+  endif()
   set(result ${target})
   get_target_property(iface ${target} INTERFACE_LINK_LIBRARIES)
   if(iface)
@@ -50,7 +55,8 @@ function(ghostball_write_include_graph file)
   set(lines "")
   foreach(t ${all})
     _ghostball_is_ours(${t} ours)
-    if(NOT ours)
+    get_target_property(twin_of ${t} GHOSTBALL_TWIN_OF)
+    if(NOT ours OR twin_of)  # a twin's sources are its original's, checked there
       continue()
     endif()
     set(allowed ${t})

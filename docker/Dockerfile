@@ -31,7 +31,7 @@ COPY bench/ bench/
 COPY cmake/ cmake/
 # Parallel compile jobs (empty: Ninja's default, the CPU count + 2).
 ARG JOBS=
-RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGHOSTBALL_PYTHON=OFF \
  && cmake --build /build --target ghostball-server ghostball-agent ${JOBS:+-j "$JOBS"}
 # Each image's whole file system: the executable (stripped) and the shared libraries it loads,
 # found with ldd, nothing else (docker/rootfs.sh). The server's adds bash for its health check;
