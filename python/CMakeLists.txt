@@ -56,6 +56,8 @@ foreach(src ${GHOSTBALL_PY_SOURCES})
 endforeach()
 add_custom_target(ghostball_python_package ALL DEPENDS ${GHOSTBALL_PY_COPIES})
 add_dependencies(ghostball_python ghostball_python_package)
+# The client test plays a match against these.
+add_dependencies(ghostball_python ghostball-server ghostball-agent)
 
 # The pytest suite (Debian's python3-pytest), run from the build tree's package. It reads the
 # FastFiz fixtures beside the repository, as the C++ conformance tests do.
@@ -64,5 +66,5 @@ add_test(NAME "python: pytest of the ghostball package (engine, simulate_many, r
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("python: pytest of the ghostball package (engine, simulate_many, referee)"
   PROPERTIES ENVIRONMENT
-  "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GHOSTBALL_FIXTURES=${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz"
+  "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GHOSTBALL_FIXTURES=${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz;GHOSTBALL_SERVER_EXE=$<TARGET_FILE:ghostball-server>;GHOSTBALL_AGENT_EXE=$<TARGET_FILE:ghostball-agent>"
   LABELS python)
