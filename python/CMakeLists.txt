@@ -22,13 +22,18 @@ function(ghostball_pic_twin target)
     GHOSTBALL_TWIN_OF ${target})
   target_compile_options(${target}_pic PRIVATE -fno-semantic-interposition)
   target_include_directories(${target}_pic
-    PUBLIC $<TARGET_PROPERTY:${target},INTERFACE_INCLUDE_DIRECTORIES>)
+    PUBLIC $<TARGET_PROPERTY:${target},INTERFACE_INCLUDE_DIRECTORIES>
+    PRIVATE $<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${target}_pic PRIVATE $<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>)
   target_link_libraries(${target}_pic PRIVATE ghostball_warnings)
 endfunction()
 ghostball_pic_twin(ghostball_physics)
 ghostball_pic_twin(ghostball_rules)
+ghostball_pic_twin(ghostball_agent)
 target_link_libraries(ghostball_physics_pic PUBLIC GSL::gsl)
 target_link_libraries(ghostball_rules_pic PUBLIC ghostball_physics_pic)
+target_link_libraries(ghostball_agent_pic PUBLIC ghostball_rules_pic nlohmann_json::nlohmann_json
+  Threads::Threads)
 
 set(GHOSTBALL_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/ghostball)
 pybind11_add_module(ghostball_python MODULE
@@ -37,11 +42,12 @@ pybind11_add_module(ghostball_python MODULE
   src/simulate_binding.cpp
   src/game_binding.cpp
   src/conversions.cpp
+  src/player_binding.cpp
 )
 set_target_properties(ghostball_python PROPERTIES
   OUTPUT_NAME _ghostball
   LIBRARY_OUTPUT_DIRECTORY ${GHOSTBALL_PY_DIR})
-target_link_libraries(ghostball_python PRIVATE ghostball_rules_pic ghostball_warnings)
+target_link_libraries(ghostball_python PRIVATE ghostball_agent_pic ghostball_warnings)
 
 # The pure-Python half of the package, copied beside the extension at build time.
 file(GLOB GHOSTBALL_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ghostball/*.py

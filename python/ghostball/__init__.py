@@ -23,6 +23,7 @@ from ghostball._ghostball import (
     simulate_many,
 )
 from ghostball.errors import BadShot, SimulationError
+from ghostball.players import greedy, plan, player, random
 from ghostball import svg as _svg
 
 # simulate_many's outcome codes, by index.
@@ -45,6 +46,10 @@ __all__ = [
     "SimulationError",
     "TableState",
     "execute_shot",
+    "greedy",
+    "plan",
+    "player",
+    "random",
     "simulate",
     "simulate_many",
 ]

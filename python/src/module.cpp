@@ -9,4 +9,5 @@ PYBIND11_MODULE(_ghostball, m) {
   ghostball::python::bindTable(m);
   ghostball::python::bindSimulate(m);
   ghostball::python::bindGame(m);
+  ghostball::python::bindPlayers(m);
 }
