@@ -24,6 +24,7 @@ from ghostball._ghostball import (
 )
 from ghostball.errors import BadShot, SimulationError
 from ghostball.players import greedy, plan, player, random
+from ghostball import env  # noqa: E402  (ghostball.env.EightBallEnv)
 from ghostball import svg as _svg
 
 # simulate_many's outcome codes, by index.
