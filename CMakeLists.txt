@@ -10,6 +10,7 @@ option(GHOSTBALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(GHOSTBALL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
 option(GHOSTBALL_PYTHON "Build the Python package in python/ (pybind11, /usr/bin/python3)" ON)
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -62,3 +63,24 @@ ghostball_write_include_graph(${CMAKE_BINARY_DIR}/include_graph.txt)
 add_test(NAME build_includes_follow_links COMMAND ${CMAKE_COMMAND}
   -DGRAPH=${CMAKE_BINARY_DIR}/include_graph.txt -DROOT=${GHOSTBALL_ROOT}
   -P ${GHOSTBALL_ROOT}/cmake/check_includes.cmake)
+
+# Installation (`cmake --install build/release [--prefix P]`) and the Debian package
+# (`cd build/release && cpack -G DEB`): the three executables, the Python package (python/) and
+# the docs. The package's library dependencies come from dpkg-shlibdeps.
+install(TARGETS ghostball ghostball-server ghostball-agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(FILES agent/planner/default_params.json DESTINATION ${CMAKE_INSTALL_DATADIR}/ghostball)
+set(CPACK_PACKAGE_NAME ghostball)
+set(CPACK_PACKAGE_VENDOR "Ghostball")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "FastFiz-exact pool engine, 8- and 9-ball agents and a tournament server")
+set(CPACK_PACKAGE_CONTACT "Ghostball developers <ghostball@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION games)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(GHOSTBALL_PYTHON AND NOT GHOSTBALL_FUZZ)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+endif()
+include(CPack)

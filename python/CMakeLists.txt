@@ -43,6 +43,7 @@ pybind11_add_module(ghostball_python MODULE
   src/game_binding.cpp
   src/conversions.cpp
   src/player_binding.cpp
+  src/analysis_binding.cpp
 )
 set_target_properties(ghostball_python PROPERTIES
   OUTPUT_NAME _ghostball
@@ -62,8 +63,6 @@ foreach(src ${GHOSTBALL_PY_SOURCES})
 endforeach()
 add_custom_target(ghostball_python_package ALL DEPENDS ${GHOSTBALL_PY_COPIES})
 add_dependencies(ghostball_python ghostball_python_package)
-# The client test plays a match against these.
-add_dependencies(ghostball_python ghostball-server ghostball-agent)
 
 # The pytest suite (Debian's python3-pytest), run from the build tree's package. It reads the
 # FastFiz fixtures beside the repository, as the C++ conformance tests do.
@@ -74,3 +73,12 @@ set_tests_properties("python: pytest of the ghostball package (engine, simulate_
   PROPERTIES ENVIRONMENT
   "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GHOSTBALL_FIXTURES=${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz;GHOSTBALL_SERVER_EXE=$<TARGET_FILE:ghostball-server>;GHOSTBALL_AGENT_EXE=$<TARGET_FILE:ghostball-agent>"
   LABELS python)
+
+# Installed where Debian's /usr/bin/python3 finds system packages (with the .deb's prefix /usr:
+# /usr/lib/python3/dist-packages/ghostball).
+set(GHOSTBALL_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+  "where `cmake --install` puts the ghostball package, relative to the prefix")
+install(TARGETS ghostball_python LIBRARY DESTINATION ${GHOSTBALL_PYTHON_INSTALL_DIR}/ghostball)
+install(FILES ${GHOSTBALL_PY_SOURCES} DESTINATION ${GHOSTBALL_PYTHON_INSTALL_DIR}/ghostball)
+install(FILES examples/tournament_agent.py bench/simulate_many_bench.py
+  DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)

@@ -11,6 +11,7 @@ packages=(
   libxml2-utils  # xmllint: the render test parses the SVG output
   zlib1g-dev  # reads the gzip-compressed FastFiz oracle fixture (conform, bench)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python package (python/)
+  python3-matplotlib python3-setuptools python3-venv python3-pip dpkg-dev  # its examples, pip, cpack
 )
 # Debian's npm (and its nodejs) unless a Node.js with npm is already installed: a NodeSource
 # nodejs package ships its own npm and conflicts with Debian's.

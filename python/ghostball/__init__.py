@@ -19,8 +19,10 @@ from ghostball._ghostball import (
     SimResult,
     TableState,
     execute_shot,
+    pixel_rating,
     simulate,
     simulate_many,
+    trajectory,
 )
 from ghostball.errors import BadShot, SimulationError
 from ghostball.players import greedy, plan, player, random
@@ -48,6 +50,8 @@ __all__ = [
     "TableState",
     "execute_shot",
     "greedy",
+    "pixel_rating",
+    "trajectory",
     "plan",
     "player",
     "random",

@@ -16,6 +16,7 @@ void bindTable(py::module_& m);     // TableState, ball states, the racks
 void bindSimulate(py::module_& m);  // Noise, simulate, simulate_many, events
 void bindGame(py::module_& m);      // GameState, Shot, execute_shot
 void bindPlayers(py::module_& m);   // Player (random, greedy, jpool): decide and plan
+void bindAnalysis(py::module_& m);  // trajectory, pixel_rating
 
 // A shot's five parameters (a, b in mm; theta, phi in degrees; v in m/s) from a sequence of five
 // numbers or from an object with attributes a, b, theta, phi and v. TypeError otherwise.

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_ghostball, m) {
   ghostball::python::bindSimulate(m);
   ghostball::python::bindGame(m);
   ghostball::python::bindPlayers(m);
+  ghostball::python::bindAnalysis(m);
 }
