@@ -36,7 +36,7 @@ target_link_libraries(ghostball_agent_pic PUBLIC ghostball_rules_pic nlohmann_js
   Threads::Threads)
 
 set(GHOSTBALL_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/ghostball)
-pybind11_add_module(ghostball_python MODULE
+pybind11_add_module(ghostball_python MODULE NO_EXTRAS  # no LTO: the engine is built as for the executables
   src/module.cpp
   src/table_binding.cpp
   src/simulate_binding.cpp
@@ -48,6 +48,7 @@ pybind11_add_module(ghostball_python MODULE
 set_target_properties(ghostball_python PROPERTIES
   OUTPUT_NAME _ghostball
   LIBRARY_OUTPUT_DIRECTORY ${GHOSTBALL_PY_DIR})
+target_include_directories(ghostball_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ghostball_python PRIVATE ghostball_agent_pic ghostball_warnings)
 
 # The pure-Python half of the package, copied beside the extension at build time.

@@ -12,9 +12,9 @@
 #include "agent/players.h"
 #include "agent/position/pixel_rating.h"
 #include "agent/shots/geometry.h"
+#include "bindings.h"
 #include "physics/replay.h"
 #include "physics/simulator.h"
-#include "python/src/bindings.h"
 #include "rules/game_state.h"
 
 namespace ghostball::python {

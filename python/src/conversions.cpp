@@ -2,8 +2,8 @@
 #include <cmath>
 #include <string>
 
+#include "bindings.h"
 #include "physics/preconditions.h"
-#include "python/src/bindings.h"
 
 namespace ghostball::python {
 

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <string>
 
+#include "bindings.h"
 #include "physics/rng.h"
 #include "physics/seed_mix.h"
 #include "physics/simulator.h"
 #include "physics/table.h"
 #include "physics/table_codec.h"
-#include "python/src/bindings.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 #include "rules/game_state.h"

@@ -1,6 +1,6 @@
 // The extension module `ghostball._ghostball`; the package (python/ghostball/__init__.py)
 // re-exports it under Pythonic names.
-#include "python/src/bindings.h"
+#include "bindings.h"
 
 PYBIND11_MODULE(_ghostball, m) {
   m.doc() =

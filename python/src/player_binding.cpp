@@ -13,7 +13,7 @@
 #include "agent/planner/jpool_player.h"
 #include "agent/planner/params.h"
 #include "agent/player.h"
-#include "python/src/bindings.h"
+#include "bindings.h"
 #include "rules/game.h"
 
 namespace ghostball::python {

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "bindings.h"
 #include "physics/ball.h"
 #include "physics/events.h"
 #include "physics/noise.h"
@@ -21,7 +22,6 @@
 #include "physics/simulator.h"
 #include "physics/table.h"
 #include "physics/table_state.h"
-#include "python/src/bindings.h"
 
 namespace ghostball::python {
 

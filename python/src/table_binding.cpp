@@ -5,12 +5,12 @@
 
 #include <string>
 
+#include "bindings.h"
 #include "physics/ball.h"
 #include "physics/rack.h"
 #include "physics/rng.h"
 #include "physics/table_codec.h"
 #include "physics/table_state.h"
-#include "python/src/bindings.h"
 
 namespace ghostball::python {
 
