@@ -10,6 +10,7 @@
 #include "cli/analyze.h"
 #include "physics/motion.h"
 #include "server-sim/db.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/viewer/recorded_shot.h"
 
 namespace ghostball::cli {
@@ -122,15 +123,11 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       if (const auto* e = std::get_if<server::viewer::RecordError>(&rec))
         throw std::runtime_error(e->message);
       const auto& shot = std::get<server::viewer::RecordedShot>(rec);
-      auto result = db.prepare(
-          "SELECT s.result, a.name FROM shots s JOIN agents a ON a.id=s.agent_id "
-          "WHERE s.game_id=?1 ORDER BY s.id LIMIT 1 OFFSET ?2");
-      result.args(o.game, o.shot - 1);
-      const bool has = result.step();
+      const auto by = server::readAgent(db, shot.agent_id);
       if (o.heat) addHeat(svg, shot.before, o.cell);
       if (o.zones) addZones(svg, shot.before);
       svg.caption("game " + std::to_string(o.game) + ", shot " + std::to_string(o.shot) +
-                  (has ? " by " + result.text(1) + ": " + result.text(0) : std::string()));
+                  (by ? " by " + by->name + ": " + shot.result : std::string()));
       if (shot.ran) {
         const ShotReplay replay = rules::replayShot(shot.before, shot.executed, shot.ruleset);
         drawTrajectories(svg, replay);

@@ -18,9 +18,10 @@ target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
   ghostball_protocol_wire PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
-# Reading and writing the records file: the SQLite layer and a recorded shot as the viewer and
-# `ghostball render --db` replay it. No server in it.
-add_library(ghostball_records db.cpp viewer/recorded_shot.cpp)
+# Reading the records file: the SQLite layer, the game store's read side (game_store_reads, every
+# query but the server's own) and a recorded shot as the viewer and `ghostball render --db` replay
+# it. No server in it.
+add_library(ghostball_records db.cpp game_store_reads.cpp viewer/recorded_shot.cpp)
 target_include_directories(ghostball_records PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE3
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)

@@ -5,7 +5,8 @@
 
 #include "protocol/display_text.h"
 #include "server-sim/credentials.h"
-#include "server-sim/records.h"
+#include "server-sim/game_store.h"
+#include "server-sim/game_store_reads.h"
 
 namespace ghostball::server {
 
@@ -20,14 +21,6 @@ void checkText(std::string_view s, std::string_view what, std::size_t min_bytes,
                std::size_t max_bytes) {
   if (auto problem = protocol::displayTextProblem(s, what, min_bytes, max_bytes))
     throw std::invalid_argument(*problem);
-}
-
-bool agentExists(Db& db, std::int64_t id) {
-  auto s = db.prepare("SELECT id FROM agents WHERE id=?1");
-  s.args(id);
-  const bool exists = s.step();
-  s.run();  // reset the cached statement
-  return exists;
 }
 
 }  // namespace
@@ -95,15 +88,6 @@ std::map<std::string, std::string> passwordsFromJson(const json& v) {
   return out;
 }
 
-std::optional<std::int64_t> findAgent(Db& db, const std::string& name, const std::string& config) {
-  auto s = db.prepare("SELECT id FROM agents WHERE name=?1 AND config=?2");
-  s.args(name, config);
-  std::optional<std::int64_t> id;
-  if (s.step()) id = s.integer(0);
-  s.run();  // reset the cached statement
-  return id;
-}
-
 std::int64_t resolveAgent(Db& db, const AgentRef& ref, AgentProvisioning& provisioning) {
   if (ref.id) {
     if (!agentExists(db, *ref.id)) throw std::invalid_argument("no agent " + ref.text());
@@ -118,10 +102,8 @@ std::int64_t resolveAgent(Db& db, const AgentRef& ref, AgentProvisioning& provis
   const auto supplied = provisioning.passwords.find(ref.text());
   cred.generated = supplied == provisioning.passwords.end();
   cred.password = cred.generated ? newAgentPassword() : supplied->second;
-  db.prepare("INSERT INTO agents(name, config, pwhash, created_at) VALUES(?1, ?2, ?3, ?4)")
-      .args(ref.name, ref.config, hashPassword(cred.password, provisioning.kdf), nowEpoch())
-      .run();
-  cred.agent_id = db.lastInsertId();
+  cred.agent_id =
+      insertAgent(db, ref.name, ref.config, hashPassword(cred.password, provisioning.kdf));
   provisioning.created.push_back(cred);
   return cred.agent_id;
 }
@@ -132,9 +114,7 @@ std::int64_t setAgentPassword(Db& db, const AgentRef& ref, const std::string& pa
   if (id && !agentExists(db, *id)) id.reset();
   if (!ref.id) id = findAgent(db, ref.name, ref.config);
   if (!id) throw std::invalid_argument("no agent " + protocol::escapeForDisplay(ref.text()));
-  db.prepare("UPDATE agents SET pwhash=?2 WHERE id=?1")
-      .args(*id, hashPassword(password, kdf))
-      .run();
+  setAgentPwhash(db, *id, hashPassword(password, kdf));
   return *id;
 }
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server-sim/db.h"
+#include "server-sim/game_store_reads.h"  // findAgent
 #include "server-sim/password.h"
 
 namespace ghostball::server {
@@ -65,8 +66,5 @@ std::int64_t resolveAgent(Db& db, const AgentRef& ref, AgentProvisioning& provis
 // no such agent. Returns its id.
 std::int64_t setAgentPassword(Db& db, const AgentRef& ref, const std::string& password,
                               KdfCost kdf);
-
-std::optional<std::int64_t> findAgent(Db& db, const std::string& name,
-                                      const std::string& config = "");
 
 }  // namespace ghostball::server

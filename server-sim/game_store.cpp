@@ -6,6 +6,7 @@
 #include "protocol/state_json.h"
 #include "rules/game_codec.h"
 #include "rules/names.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/match_secret.h"
 #include "server-sim/records.h"
 
@@ -298,26 +299,22 @@ void GameStore::insertAgentIfNew(const std::string& name, const std::string& con
 }
 
 std::optional<json> GameStore::matchStatus(std::int64_t match_id) {
-  auto s = db_->prepare(
-      "SELECT status, games, secret, seed_commitment, seed_origin FROM matches WHERE id=?1");
-  s.args(match_id);
-  if (!s.step()) return std::nullopt;
-  json out{{"match_id", match_id}, {"status", s.text(0)}, {"games", s.integer(1)}};
-  putSeedFields(out, s.text(0), s.text(2), s.text(3), s.text(4));
-  s.run();
+  const auto m = readMatch(*db_, match_id);
+  if (!m) return std::nullopt;
+  json out{{"match_id", match_id}, {"status", m->status}, {"games", m->games}};
+  putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
   json games = json::array();
-  auto g = db_->prepare(
-      "SELECT id, game_no, status, winner, end_reason FROM games WHERE match_id=?1 ORDER BY "
-      "game_no");
-  g.args(match_id);
   int done = 0;
-  while (g.step()) {
-    done += g.text(2) == "finished" ? 1 : 0;
-    games.push_back({{"game_id", g.integer(0)},
-                     {"game_no", g.integer(1)},
-                     {"status", g.text(2)},
-                     {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
-                     {"end_reason", g.isNull(4) ? json(nullptr) : json(g.integer(4))}});
+  const auto orNull = [](const std::optional<std::int64_t>& v) {
+    return v ? json(*v) : json(nullptr);
+  };
+  for (const GameRow& g : readGames(*db_, match_id)) {
+    done += g.status == "finished" ? 1 : 0;
+    games.push_back({{"game_id", g.id},
+                     {"game_no", g.game_no},
+                     {"status", g.status},
+                     {"winner", orNull(g.winner)},
+                     {"end_reason", orNull(g.end_reason)}});
   }
   out["games_done"] = done;
   out["game_list"] = games;
@@ -326,13 +323,44 @@ std::optional<json> GameStore::matchStatus(std::int64_t match_id) {
 
 json GameStore::listAgents() {
   json out = json::array();
-  auto s = db_->prepare("SELECT id, name, config, owner FROM agents ORDER BY id");
-  while (s.step())
-    out.push_back({{"agent_id", s.integer(0)},
-                   {"name", s.text(1)},
-                   {"config", s.text(2)},
-                   {"owner", s.text(3)}});
+  for (const AgentRow& a : readAgents(*db_))
+    out.push_back({{"agent_id", a.id}, {"name", a.name}, {"config", a.config}, {"owner", a.owner}});
   return out;
+}
+
+// The administration's writes (records.h, agent_registry.h), into the caller's transaction.
+
+std::int64_t insertMatchRow(Db& db, const MatchSpec& spec, std::int64_t a1, std::int64_t a2,
+                            const MatchSecret& secret) {
+  db.prepare(
+        "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
+        "clock, mode, status, created_at, secret, seed_commitment, seed_origin) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13)")
+      .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
+            physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
+            matchModeName(spec.mode), nowEpoch(), secretHex(secret), commitmentHex(secret),
+            spec.seed ? "pinned" : "secret")
+      .run();
+  return db.lastInsertId();
+}
+
+std::int64_t insertTournamentRow(Db& db, const std::string& name, int games_per_match) {
+  db.prepare("INSERT INTO tournaments(name, games_per_match, created_at) VALUES(?1, ?2, ?3)")
+      .args(name, games_per_match, nowEpoch())
+      .run();
+  return db.lastInsertId();
+}
+
+std::int64_t insertAgent(Db& db, const std::string& name, const std::string& config,
+                         const std::string& pwhash) {
+  db.prepare("INSERT INTO agents(name, config, pwhash, created_at) VALUES(?1, ?2, ?3, ?4)")
+      .args(name, config, pwhash, nowEpoch())
+      .run();
+  return db.lastInsertId();
+}
+
+void setAgentPwhash(Db& db, std::int64_t agent_id, const std::string& pwhash) {
+  db.prepare("UPDATE agents SET pwhash=?2 WHERE id=?1").args(agent_id, pwhash).run();
 }
 
 }  // namespace ghostball::server

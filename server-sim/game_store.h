@@ -1,7 +1,9 @@
-// The game store: every SQL statement the server runs on its records and the schema they live in
-// (records.h keeps the administration that works on the file alone). The schema carries a version
-// (SQLite's user_version) and the migrations from each older version, so a records file written by
-// an older build opens, and one from a newer build is refused rather than misread.
+// The game store: every SQL statement on the records and the schema they live in. This header is
+// the write side and the server's reads (into match-engine types); game_store_reads.h is every
+// other read, as plain rows (the viewer, render, results, export-game, verify-match). The schema
+// carries a version (SQLite's user_version) and the migrations from each older version, so a
+// records file written by an older build opens, and one from a newer build is refused rather than
+// misread.
 //
 // Not thread-safe: the server calls it with its mutex held. Writes go into the caller's
 // transaction (transaction()), so a game's transition commits or rolls back as one.
@@ -17,6 +19,7 @@
 
 #include "server-sim/db.h"
 #include "server-sim/match_engine.h"
+#include "server-sim/match_secret.h"
 
 namespace ghostball::server {
 
@@ -42,6 +45,8 @@ struct AgentLogin {
 
 // The recorded summary of a shot's physics, as insertShot writes it (verify_match.h compares).
 nlohmann::json shotSummaryJson(const physics::ShotSummary& s);
+
+struct MatchSpec;  // records.h
 
 class GameStore {
  public:
@@ -81,5 +86,14 @@ class GameStore {
  private:
   std::unique_ptr<Db> db_;
 };
+
+// The writes of the administration that works on the file alone (records.h, agent_registry.h),
+// into the caller's transaction. Each returns the new row's id.
+std::int64_t insertMatchRow(Db& db, const MatchSpec& spec, std::int64_t agent1, std::int64_t agent2,
+                            const MatchSecret& secret);
+std::int64_t insertTournamentRow(Db& db, const std::string& name, int games_per_match);
+std::int64_t insertAgent(Db& db, const std::string& name, const std::string& config,
+                         const std::string& pwhash);
+void setAgentPwhash(Db& db, std::int64_t agent_id, const std::string& pwhash);
 
 }  // namespace ghostball::server

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "protocol/display_text.h"
+#include "server-sim/game_store.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/match_secret.h"
 
 namespace ghostball::server {
@@ -34,9 +36,8 @@ physics::Noise noiseFromJson(const json& j, const char* field) {
 }
 
 std::string agentName(Db& db, std::int64_t id) {
-  auto s = db.prepare("SELECT name FROM agents WHERE id=?1");
-  s.args(id);
-  return s.step() ? s.text(0) : std::string();
+  const auto agent = readAgent(db, id);
+  return agent ? agent->name : std::string();
 }
 
 }  // namespace
@@ -98,6 +99,10 @@ void putSeedFields(json& out, std::string_view status, const std::string& secret
   if (status == "finished") out["seed"] = secret_hex;
 }
 
+json shotParamsJson(const physics::ShotParams& p) {
+  return {{"a", p.a}, {"b", p.b}, {"theta", p.theta}, {"phi", p.phi}, {"v", p.v}};
+}
+
 namespace {
 
 std::int64_t insertMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning) {
@@ -105,16 +110,7 @@ std::int64_t insertMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provi
   const auto a2 = resolveAgent(db, spec.agent2, provisioning);
   if (a1 == a2) throw std::invalid_argument("an agent cannot play itself");
   const MatchSecret secret = spec.seed ? pinnedSecret(*spec.seed) : randomSecret();
-  db.prepare(
-        "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
-        "clock, mode, status, created_at, secret, seed_commitment, seed_origin) "
-        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13)")
-      .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
-            physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
-            matchModeName(spec.mode), nowEpoch(), secretHex(secret), commitmentHex(secret),
-            spec.seed ? "pinned" : "secret")
-      .run();
-  return db.lastInsertId();
+  return insertMatchRow(db, spec, a1, a2, secret);
 }
 
 }  // namespace
@@ -138,10 +134,7 @@ std::int64_t createTournament(Db& db, const std::string& name, const std::vector
                                     protocol::escapeForDisplay(agents[i].text()));
   // One transaction: a tournament is scheduled whole or not at all.
   Db::Tx tx(db);
-  db.prepare("INSERT INTO tournaments(name, games_per_match, created_at) VALUES(?1, ?2, ?3)")
-      .args(name, spec.games, nowEpoch())
-      .run();
-  const std::int64_t tid = db.lastInsertId();
+  const std::int64_t tid = insertTournamentRow(db, name, spec.games);
   std::uint64_t k = 0;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     for (std::size_t j = i + 1; j < agents.size(); ++j) {
@@ -160,66 +153,33 @@ std::int64_t createTournament(Db& db, const std::string& name, const std::vector
 
 json results(Db& db, std::optional<std::int64_t> match_id,
              std::optional<std::int64_t> tournament_id) {
-  // The match filter, applied through a temporary list of match ids.
-  std::vector<std::int64_t> ids;
-  {
-    auto s = db.prepare(
-        "SELECT id FROM matches WHERE (?1 IS NULL OR id=?1) AND (?2 IS NULL OR tournament_id=?2) "
-        "ORDER BY id");
-    s.args(match_id, tournament_id);
-    while (s.step()) ids.push_back(s.integer(0));
-  }
   json out{{"agents", json::array()}, {"matches", json::array()}};
   struct Row {
     std::int64_t games = 0, wins = 0, off_break = 0, shots = 0, fouls = 0;
     double think = 0.0;
   };
   std::map<std::int64_t, Row> rows;
-  for (auto mid : ids) {
-    auto m = db.prepare(
-        "SELECT status, games, agent1, agent2, mode, "
-        "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), "
-        "secret, seed_commitment, seed_origin FROM matches m WHERE id=?1");
-    m.args(mid);
-    if (!m.step()) continue;
-    const auto a1 = m.integer(2), a2 = m.integer(3);
-    json match{{"match_id", mid},
-               {"status", m.text(0)},
-               {"games", m.integer(1)},
-               {"games_done", m.integer(5)},
-               {"mode", m.text(4)},
-               {"agent1", agentName(db, a1)},
-               {"agent2", agentName(db, a2)}};
-    putSeedFields(match, m.text(0), m.text(6), m.text(7), m.text(8));
+  for (const MatchRow& m : readMatches(db, match_id, tournament_id)) {
+    json match{{"match_id", m.id},           {"status", m.status}, {"games", m.games},
+               {"games_done", m.games_done}, {"mode", m.mode},     {"agent1", m.agent1_name},
+               {"agent2", m.agent2_name}};
+    putSeedFields(match, m.status, m.secret, m.seed_commitment, m.seed_origin);
     out["matches"].push_back(std::move(match));
-    rows[a1];
-    rows[a2];
-    auto g = db.prepare(
-        "SELECT g.id, g.player1, g.player2, g.winner, "
-        "(SELECT COUNT(*) FROM shots s WHERE s.game_id=g.id AND s.agent_id=g.player2 "
-        " AND s.result IN ('ok','ok_lost_turn')) "
-        "FROM games g WHERE g.match_id=?1 AND g.status='finished'");
-    g.args(mid);
-    while (g.step()) {
-      const auto p1 = g.integer(1), p2 = g.integer(2);
-      rows[p1].games++;
-      rows[p2].games++;
-      if (!g.isNull(3)) {
-        const auto w = g.integer(3);
-        rows[w].wins++;
-        if (w == p1 && g.integer(4) == 0) rows[w].off_break++;
+    rows[m.agent1];
+    rows[m.agent2];
+    for (const FinishedGameRow& g : finishedGames(db, m.id)) {
+      rows[g.player1].games++;
+      rows[g.player2].games++;
+      if (g.winner) {
+        rows[*g.winner].wins++;
+        if (*g.winner == g.player1 && g.player2_shots == 0) rows[*g.winner].off_break++;
       }
     }
-    auto s = db.prepare(
-        "SELECT s.agent_id, COUNT(*), SUM(s.foul), SUM(s.time_spent) FROM shots s "
-        "JOIN games g ON g.id=s.game_id WHERE g.match_id=?1 AND s.result IN ('ok','ok_lost_turn') "
-        "GROUP BY s.agent_id");
-    s.args(mid);
-    while (s.step()) {
-      auto& r = rows[s.integer(0)];
-      r.shots += s.integer(1);
-      r.fouls += s.integer(2);
-      r.think += s.real(3);
+    for (const AgentShotTotals& t : shotTotals(db, m.id)) {
+      auto& r = rows[t.agent_id];
+      r.shots += t.shots;
+      r.fouls += t.fouls;
+      r.think += t.think_s;
     }
   }
   for (auto& [aid, r] : rows) {
@@ -256,79 +216,56 @@ std::string formatResultsTable(const json& res) {
 }
 
 std::optional<json> exportGame(Db& db, std::int64_t game_id) {
-  auto g = db.prepare(
-      "SELECT g.match_id, g.game_no, g.player1, g.player2, g.status, g.winner, g.end_reason, "
-      "g.started_at, g.ended_at, m.ruleset, m.noise1, m.noise2, m.clock, m.mode, m.status, "
-      "m.agent1, m.secret, m.seed_commitment, m.seed_origin "
-      "FROM games g JOIN matches m ON m.id=g.match_id WHERE g.id=?1");
-  g.args(game_id);
-  if (!g.step()) return std::nullopt;
-  const auto p1 = g.integer(2), p2 = g.integer(3);
-  const bool p1_is_agent1 = p1 == g.integer(15);
+  const auto g = readGame(db, game_id);
+  if (!g) return std::nullopt;
+  const auto m = readMatch(db, g->match_id);
+  if (!m) return std::nullopt;  // cannot happen: a game's match is a foreign key
+  const bool p1_is_agent1 = g->player1 == m->agent1;
+  const auto orNull = [](const auto& v) { return v ? json(*v) : json(nullptr); };
   json out{{"game_id", game_id},
-           {"match_id", g.integer(0)},
-           {"game_no", g.integer(1)},
-           {"player1", {{"agent_id", p1}, {"name", agentName(db, p1)}}},
-           {"player2", {{"agent_id", p2}, {"name", agentName(db, p2)}}},
-           {"status", g.text(4)},
-           {"winner", g.isNull(5) ? json(nullptr) : json(g.integer(5))},
-           {"end_reason", g.isNull(6) ? json(nullptr) : json(g.integer(6))},
-           {"started_at", g.real(7)},
-           {"ended_at", g.isNull(8) ? json(nullptr) : json(g.real(8))},
-           {"ruleset", g.text(9)},
-           {"noise_player1", p1_is_agent1 ? g.text(10) : g.text(11)},
-           {"noise_player2", p1_is_agent1 ? g.text(11) : g.text(10)},
-           {"clock", g.real(12)},
-           {"mode", g.text(13)},
-           {"match_status", g.text(14)},
+           {"match_id", g->match_id},
+           {"game_no", g->game_no},
+           {"player1", {{"agent_id", g->player1}, {"name", g->player1_name}}},
+           {"player2", {{"agent_id", g->player2}, {"name", g->player2_name}}},
+           {"status", g->status},
+           {"winner", orNull(g->winner)},
+           {"end_reason", orNull(g->end_reason)},
+           {"started_at", g->started_at},
+           {"ended_at", orNull(g->ended_at)},
+           {"ruleset", m->ruleset},
+           {"noise_player1", p1_is_agent1 ? m->noise1 : m->noise2},
+           {"noise_player2", p1_is_agent1 ? m->noise2 : m->noise1},
+           {"clock", m->clock},
+           {"mode", m->mode},
+           {"match_status", m->status},
            {"states", json::array()},
            {"shots", json::array()}};
-  putSeedFields(out, g.text(14), g.text(16), g.text(17), g.text(18));
-  auto s = db.prepare(
-      "SELECT id, seq, agent_id, state_info, state_json, created_at FROM states "
-      "WHERE game_id=?1 ORDER BY seq");
-  s.args(game_id);
-  while (s.step()) {
-    out["states"].push_back({{"state_id", s.integer(0)},
-                             {"seq", s.integer(1)},
-                             {"to_move", s.isNull(2) ? json(nullptr) : json(s.integer(2))},
-                             {"state_info", s.text(3)},
-                             {"state", json::parse(s.text(4))},
-                             {"created_at", s.real(5)}});
+  putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
+  for (const StateRow& s : readStates(db, game_id)) {
+    out["states"].push_back({{"state_id", s.id},
+                             {"seq", s.seq},
+                             {"to_move", orNull(s.to_move)},
+                             {"state_info", s.state_info},
+                             {"state", json::parse(s.state_json)},
+                             {"created_at", s.created_at}});
   }
-  auto h = db.prepare(
-      "SELECT id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, nphi, nv, cue_x, "
-      "cue_y, ball, pocket, decision, time_spent_client, time_spent, result, foul, summary, "
-      "created_at FROM shots WHERE game_id=?1 ORDER BY id");
-  h.args(game_id);
-  while (h.step()) {
-    json shot{{"shot_id", h.integer(0)},
-              {"state_id", h.integer(1)},
-              {"agent_id", h.integer(2)},
-              {"intended",
-               {{"a", h.real(3)},
-                {"b", h.real(4)},
-                {"theta", h.real(5)},
-                {"phi", h.real(6)},
-                {"v", h.real(7)}}},
-              {"executed", h.isNull(8) ? json(nullptr)
-                                       : json{{"a", h.real(8)},
-                                              {"b", h.real(9)},
-                                              {"theta", h.real(10)},
-                                              {"phi", h.real(11)},
-                                              {"v", h.real(12)}}},
-              {"cue_x", h.real(13)},
-              {"cue_y", h.real(14)},
-              {"ball", h.integer(15)},
-              {"pocket", h.integer(16)},
-              {"decision", h.integer(17)},
-              {"time_spent_client", h.real(18)},
-              {"time_spent", h.real(19)},
-              {"result", h.text(20)},
-              {"foul", h.integer(21) != 0},
-              {"summary", h.isNull(22) ? json(nullptr) : json::parse(h.text(22))},
-              {"created_at", h.real(23)}};
-    out["shots"].push_back(std::move(shot));
+  for (const ShotRow& h : readShots(db, game_id)) {
+    out["shots"].push_back({{"shot_id", h.id},
+                            {"state_id", h.state_id},
+                            {"agent_id", h.agent_id},
+                            {"intended", shotParamsJson(h.intended.params)},
+                            {"executed", h.executed ? shotParamsJson(*h.executed) : json(nullptr)},
+                            {"cue_x", h.intended.cue_x},
+                            {"cue_y", h.intended.cue_y},
+                            {"ball", h.intended.ball},
+                            {"pocket", static_cast<int>(h.intended.pocket)},
+                            {"decision", static_cast<int>(h.intended.decision)},
+                            {"time_spent_client", h.intended.time_spent},
+                            {"time_spent", h.time_spent},
+                            {"result", h.result},
+                            {"foul", h.foul},
+                            {"summary", h.summary ? json::parse(*h.summary) : json(nullptr)},
+                            {"created_at", h.created_at}});
   }
   return out;
 }

@@ -1,7 +1,9 @@
-// The server's records in SQLite (schema below, created on open) and the administration that
-// works on the file alone — so `ghostball-server create-match` and friends run with or without a
-// server on the same database (a running server picks up scheduled matches within its poll
-// interval). All functions expect the caller to serialise access to the Db.
+// The administration that works on the records file alone — so `ghostball-server create-match`
+// and friends run with or without a server on the same database (a running server picks up
+// scheduled matches within its poll interval) — and what every view of a match shows. No SQL
+// here: the game store reads (game_store_reads.h) and writes (game_store.h) the tables below,
+// which game_store.cpp creates and migrates. All functions expect the caller to serialise access
+// to the Db.
 //
 //   agents(id, name, config, owner, pwhash)                FastFiz's identity is (name, config);
 //                                                          pwhash NULL only in files of older
@@ -65,6 +67,9 @@ MatchSpec matchSpecFromJson(const nlohmann::json& args);
 // always; the secret itself, as `seed`, only once the match has finished (status "finished").
 void putSeedFields(nlohmann::json& out, std::string_view status, const std::string& secret_hex,
                    const std::string& commitment, const std::string& origin);
+
+// Shot parameters {a, b, theta, phi, v} as export-game and the viewer show them.
+nlohmann::json shotParamsJson(const physics::ShotParams& p);
 
 // Inserts a scheduled match (creating new agents through `provisioning`); returns its id.
 std::int64_t createMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning);

@@ -8,6 +8,7 @@
 
 #include "physics/simulator.h"
 #include "protocol/state_json.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/match_secret.h"
 
 namespace ghostball::server {
@@ -18,24 +19,6 @@ namespace {
 
 struct Mismatch {
   std::string what;
-};
-
-struct RecordedState {
-  std::int64_t id = 0;
-  int seq = 0;
-  json state;
-};
-
-struct RecordedShot {
-  std::int64_t id = 0;
-  std::int64_t state_id = 0;
-  std::int64_t agent_id = 0;
-  rules::GameShot shot;  // as submitted, with the client's time_spent
-  std::optional<physics::ShotParams> executed;
-  double time_spent = 0.0;  // the server's, charged
-  std::string result;
-  bool foul = false;
-  std::optional<json> summary;
 };
 
 std::string num(double v) {
@@ -67,45 +50,6 @@ void compareExecuted(const std::optional<physics::ShotParams>& recorded,
                      ", re-derived " + num((*derived).*f)};
 }
 
-std::vector<RecordedState> loadStates(Db& db, std::int64_t game_id) {
-  std::vector<RecordedState> out;
-  auto s = db.prepare("SELECT id, seq, state_json FROM states WHERE game_id=?1 ORDER BY seq");
-  s.args(game_id);
-  while (s.step())
-    out.push_back({s.integer(0), static_cast<int>(s.integer(1)), json::parse(s.text(2))});
-  return out;
-}
-
-std::vector<RecordedShot> loadShots(Db& db, std::int64_t game_id) {
-  std::vector<RecordedShot> out;
-  auto h = db.prepare(
-      "SELECT id, state_id, agent_id, a, b, theta, phi, v, na, nb, ntheta, nphi, nv, cue_x, "
-      "cue_y, ball, pocket, decision, time_spent_client, time_spent, result, foul, summary "
-      "FROM shots WHERE game_id=?1 ORDER BY id");
-  h.args(game_id);
-  while (h.step()) {
-    RecordedShot r;
-    r.id = h.integer(0);
-    r.state_id = h.integer(1);
-    r.agent_id = h.integer(2);
-    r.shot.params = {h.real(3), h.real(4), h.real(5), h.real(6), h.real(7)};
-    if (!h.isNull(8))
-      r.executed = physics::ShotParams{h.real(8), h.real(9), h.real(10), h.real(11), h.real(12)};
-    r.shot.cue_x = h.real(13);
-    r.shot.cue_y = h.real(14);
-    r.shot.ball = static_cast<physics::BallId>(h.integer(15));
-    r.shot.pocket = static_cast<physics::Pocket>(h.integer(16));
-    r.shot.decision = static_cast<rules::Decision>(h.integer(17));
-    r.shot.time_spent = h.real(18);
-    r.time_spent = h.real(19);
-    r.result = h.text(20);
-    r.foul = h.integer(21) != 0;
-    if (!h.isNull(22)) r.summary = json::parse(h.text(22));
-    out.push_back(std::move(r));
-  }
-  return out;
-}
-
 rules::GameState parseState(const json& j, const std::string& where) {
   auto st = protocol::gameStateFromJson(j);
   if (!st) throw Mismatch{where + ": the recorded state does not decode"};
@@ -117,41 +61,47 @@ void verifyGame(Db& db, const MatchSetup& match, std::int64_t game_id, int game_
                 VerifyReport& report) {
   const std::string game_where =
       "game " + std::to_string(game_no) + " (id " + std::to_string(game_id) + ")";
-  auto g = db.prepare("SELECT player1, player2, status, winner, end_reason FROM games WHERE id=?1");
-  g.args(game_id);
-  if (!g.step()) throw Mismatch{game_where + ": missing"};
+  const auto g = readGame(db, game_id);
+  if (!g) throw Mismatch{game_where + ": missing"};
   GameInPlay play;
   play.id = game_id;
   play.match_id = match.id;
   play.game_no = game_no;
-  play.player[0] = g.integer(0);
-  play.player[1] = g.integer(1);
-  if (g.text(2) != "finished") throw Mismatch{game_where + ": not finished"};
+  play.player[0] = g->player1;
+  play.player[1] = g->player2;
+  if (g->status != "finished") throw Mismatch{game_where + ": not finished"};
   // Agent ids are positive: 0 stands for "no winner" (a plain optional upsets GCC 12's
   // maybe-uninitialized analysis here).
-  const std::int64_t winner = g.isNull(3) ? 0 : g.integer(3);
-  const std::int64_t end_reason = g.isNull(4) ? -1 : g.integer(4);
-  g.run();
+  const std::int64_t winner = g->winner.value_or(0);
+  const std::int64_t end_reason = g->end_reason.value_or(-1);
 
   const NewGame fresh = newGame(match, game_no);
   if (fresh.player[0] != play.player[0] || fresh.player[1] != play.player[1])
     throw Mismatch{game_where + ": recorded players are not who breaks by the match's rules"};
-  const std::vector<RecordedState> states = loadStates(db, game_id);
+  const std::vector<StateRow> states = readStates(db, game_id);
+  std::vector<json> recorded;  // each state's JSON, compared with the engine's as JSON
+  for (const StateRow& row : states) recorded.push_back(json::parse(row.state_json));
   if (states.empty()) throw Mismatch{game_where + ": no recorded state"};
   for (std::size_t k = 0; k < states.size(); ++k)
-    if (states[k].seq != static_cast<int>(k))
+    if (states[k].seq != static_cast<std::int64_t>(k))
       throw Mismatch{game_where + ": state seq " + std::to_string(states[k].seq) + " where " +
                      std::to_string(k) + " was expected"};
-  if (states[0].state != protocol::gameStateToJson(fresh.state))
+  if (recorded[0] != protocol::gameStateToJson(fresh.state))
     throw Mismatch{game_where + ": the recorded rack is not the one the secret gives"};
   ++report.states;
 
   physics::Simulator sim;
   std::size_t k = 0;
-  play.state = parseState(states[0].state, game_where);
+  play.state = parseState(recorded[0], game_where);
   play.state_id = states[0].id;
   std::optional<GameOver> over;
-  for (const RecordedShot& r : loadShots(db, game_id)) {
+  const std::vector<ShotRow> shots = readShots(db, game_id);
+  std::vector<std::optional<json>> summaries;
+  for (const ShotRow& row : shots)
+    summaries.push_back(row.summary ? std::optional<json>(json::parse(*row.summary))
+                                    : std::nullopt);
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const ShotRow& r = shots[i];
     const std::string where = game_where + ", shot id " + std::to_string(r.id) + " on state " +
                               std::to_string(r.state_id);
     if (over) throw Mismatch{where + ": recorded after the game's end"};
@@ -160,7 +110,7 @@ void verifyGame(Db& db, const MatchSetup& match, std::int64_t game_id, int game_
                      ", but the pending state was " + std::to_string(play.state_id)};
     if (r.agent_id != play.toMove())
       throw Mismatch{where + ": by agent " + std::to_string(r.agent_id) + ", not the mover"};
-    const SubmitStep step = submit(match, play, r.shot, r.time_spent, sim);
+    const SubmitStep step = submit(match, play, r.intended, r.time_spent, sim);
     ++report.shots;
     if (step.record.executed) ++report.draws;
     compareExecuted(r.executed, step.record.executed, where);
@@ -171,11 +121,11 @@ void verifyGame(Db& db, const MatchSetup& match, std::int64_t game_id, int game_
     const std::optional<json> summary =
         step.record.summary ? std::optional<json>(shotSummaryJson(*step.record.summary))
                             : std::nullopt;
-    if (r.summary != summary) throw Mismatch{where + ": the physics summary differs"};
+    if (summaries[i] != summary) throw Mismatch{where + ": the physics summary differs"};
     if (step.next_state) {
       if (++k >= states.size())
         throw Mismatch{where + ": the shot gives a next state that was not recorded"};
-      if (states[k].state != protocol::gameStateToJson(*step.next_state))
+      if (recorded[k] != protocol::gameStateToJson(*step.next_state))
         throw Mismatch{where + ": the recorded next state (seq " + std::to_string(k) +
                        ") differs from the re-simulated one"};
       ++report.states;
@@ -213,18 +163,15 @@ void verifyGame(Db& db, const MatchSetup& match, std::int64_t game_id, int game_
 VerifyReport verifyMatch(GameStore& store, std::int64_t match_id) {
   VerifyReport report;
   Db& db = store.db();
-  auto m = db.prepare(
-      "SELECT status, secret, seed_commitment, seed_origin, games FROM matches WHERE id=?1");
-  m.args(match_id);
   const std::string name = "match " + std::to_string(match_id);
-  if (!m.step()) {
+  const auto m = readMatch(db, match_id);
+  if (!m) {
     report.message = "no " + name;
     return report;
   }
-  const std::string status = m.text(0), secret_hex = m.text(1), commitment = m.text(2),
-                    origin = m.text(3);
-  const int games = static_cast<int>(m.integer(4));
-  m.run();
+  const std::string &status = m->status, &secret_hex = m->secret, &commitment = m->seed_commitment,
+                    &origin = m->seed_origin;
+  const auto games = m->games;
   if (status != "finished") {
     report.message = name + " is " + status +
                      ": its secret is revealed only when it has finished, so it cannot be "
@@ -246,14 +193,12 @@ VerifyReport verifyMatch(GameStore& store, std::int64_t match_id) {
     const auto stored = store.loadMatch(match_id);
     if (!stored) throw Mismatch{"no " + name};
     std::vector<std::int64_t> game_ids;
-    auto g = db.prepare("SELECT id, game_no FROM games WHERE match_id=?1 ORDER BY game_no");
-    g.args(match_id);
-    while (g.step()) {
-      if (g.integer(1) != static_cast<std::int64_t>(game_ids.size()))
+    for (const GameRow& g : readGames(db, match_id)) {
+      if (g.game_no != static_cast<std::int64_t>(game_ids.size()))
         throw Mismatch{name + ": game numbers are not 0, 1, 2, ..."};
-      game_ids.push_back(g.integer(0));
+      game_ids.push_back(g.id);
     }
-    if (static_cast<int>(game_ids.size()) != games)
+    if (static_cast<std::int64_t>(game_ids.size()) != games)
       throw Mismatch{name + ": " + std::to_string(game_ids.size()) + " games recorded of " +
                      std::to_string(games)};
     for (std::size_t i = 0; i < game_ids.size(); ++i)

@@ -17,6 +17,8 @@ struct RecordedShot {
   rules::GameShot executed;  // the parameters after noise; valid when `ran`
   bool ran = false;          // the submission ran the physics (no concession, decision, ...)
   rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
+  std::int64_t agent_id = 0;  // who submitted it
+  std::string result;         // as recorded (rules/names.h)
 };
 
 // What went wrong: 404 for no such game or shot, 500 for records that do not decode.

@@ -14,6 +14,7 @@
 #include "physics/table.h"
 #include "rules/names.h"
 #include "server-sim/db.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/records.h"
 #include "server-sim/viewer/assets.h"
 #include "server-sim/viewer/recorded_shot.h"
@@ -42,6 +43,11 @@ std::string endReasonText(std::int64_t recorded) {
       rules::endReasonName(rules::endReasonFromInt(recorded).value_or(rules::EndReason::kNone)));
 }
 
+template <class T>
+json orNull(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
 // A positive decimal id that fits an int64, or nullopt (the API answers 400).
 std::optional<std::int64_t> parseId(std::string_view s) {
   if (s.empty() || s.size() > 18) return std::nullopt;
@@ -59,42 +65,27 @@ class Api {
     std::lock_guard lock(mu_);
     Db& db = open();
     json out{{"matches", json::array()}};
-    auto m = db.prepare(
-        "SELECT m.id, a1.name, a2.name, m.games, m.status, m.ruleset, m.clock, m.noise1, "
-        "m.noise2, m.tournament_id, m.secret, m.seed_commitment, m.seed_origin "
-        "FROM matches m JOIN agents a1 ON a1.id=m.agent1 "
-        "JOIN agents a2 ON a2.id=m.agent2 ORDER BY m.id");
-    while (m.step()) {
-      json match{{"match_id", m.integer(0)},
-                 {"agent1", m.text(1)},
-                 {"agent2", m.text(2)},
-                 {"games", m.integer(3)},
-                 {"status", m.text(4)},
-                 {"ruleset", m.text(5)},
-                 {"clock", m.real(6)},
-                 {"noise1", m.text(7)},
-                 {"noise2", m.text(8)},
-                 {"tournament_id", m.isNull(9) ? json(nullptr) : json(m.integer(9))},
+    for (const MatchRow& m : readMatches(db)) {
+      json match{{"match_id", m.id},          {"agent1", m.agent1_name},
+                 {"agent2", m.agent2_name},   {"games", m.games},
+                 {"status", m.status},        {"ruleset", m.ruleset},
+                 {"clock", m.clock},          {"noise1", m.noise1},
+                 {"noise2", m.noise2},        {"tournament_id", orNull(m.tournament_id)},
                  {"game_list", json::array()}};
-      putSeedFields(match, m.text(4), m.text(10), m.text(11), m.text(12));
+      putSeedFields(match, m.status, m.secret, m.seed_commitment, m.seed_origin);
       out["matches"].push_back(std::move(match));
     }
-    auto g = db.prepare(
-        "SELECT g.id, g.match_id, g.game_no, g.status, w.name, g.end_reason, "
-        "(SELECT COUNT(*) FROM shots s WHERE s.game_id=g.id) FROM games g "
-        "LEFT JOIN agents w ON w.id=g.winner ORDER BY g.match_id, g.game_no");
     std::size_t at = 0;
-    while (g.step()) {
-      const std::int64_t match_id = g.integer(1);
-      while (at < out["matches"].size() && out["matches"][at]["match_id"] != match_id) ++at;
+    for (const GameRow& g : readGames(db)) {
+      while (at < out["matches"].size() && out["matches"][at]["match_id"] != g.match_id) ++at;
       if (at == out["matches"].size()) break;  // cannot happen: games follow their matches
       out["matches"][at]["game_list"].push_back(
-          {{"game_id", g.integer(0)},
-           {"game_no", g.integer(2)},
-           {"status", g.text(3)},
-           {"winner", g.isNull(4) ? json(nullptr) : json(g.text(4))},
-           {"end_reason", g.isNull(5) ? json(nullptr) : json(endReasonText(g.integer(5)))},
-           {"submissions", g.integer(6)}});
+          {{"game_id", g.id},
+           {"game_no", g.game_no},
+           {"status", g.status},
+           {"winner", orNull(g.winner_name)},
+           {"end_reason", g.end_reason ? json(endReasonText(*g.end_reason)) : json(nullptr)},
+           {"submissions", g.submissions}});
     }
     return Response::json(dumpJson(out));
   }
@@ -102,86 +93,64 @@ class Api {
   Response game(std::int64_t id) {
     std::lock_guard lock(mu_);
     Db& db = open();
-    auto g = db.prepare(
-        "SELECT g.match_id, g.game_no, g.status, g.winner, g.end_reason, g.player1, g.player2, "
-        "p1.name, p2.name, m.ruleset, m.clock, m.mode, m.agent1, m.noise1, m.noise2, m.status, "
-        "m.secret, m.seed_commitment, m.seed_origin "
-        "FROM games g JOIN matches m ON m.id=g.match_id JOIN agents p1 ON p1.id=g.player1 "
-        "JOIN agents p2 ON p2.id=g.player2 WHERE g.id=?1");
-    g.args(id);
-    if (!g.step()) return Response::jsonError(404, "no game " + std::to_string(id));
-    const bool p1_is_agent1 = g.integer(5) == g.integer(12);
+    const auto g = readGame(db, id);
+    const auto m = g ? readMatch(db, g->match_id) : std::nullopt;
+    if (!m) return Response::jsonError(404, "no game " + std::to_string(id));
+    const bool p1_is_agent1 = g->player1 == m->agent1;
     json out{{"game_id", id},
-             {"match_id", g.integer(0)},
-             {"game_no", g.integer(1)},
-             {"status", g.text(2)},
-             {"winner", g.isNull(3) ? json(nullptr) : json(g.integer(3))},
-             {"end_reason", g.isNull(4) ? json(nullptr) : json(endReasonText(g.integer(4)))},
-             {"players", json::array({{{"agent_id", g.integer(5)},
-                                       {"name", g.text(7)},
-                                       {"noise", p1_is_agent1 ? g.text(13) : g.text(14)}},
-                                      {{"agent_id", g.integer(6)},
-                                       {"name", g.text(8)},
-                                       {"noise", p1_is_agent1 ? g.text(14) : g.text(13)}}})},
-             {"ruleset", g.text(9)},
-             {"clock", g.real(10)},
-             {"mode", g.text(11)},
-             {"match_status", g.text(15)},
+             {"match_id", g->match_id},
+             {"game_no", g->game_no},
+             {"status", g->status},
+             {"winner", orNull(g->winner)},
+             {"end_reason", g->end_reason ? json(endReasonText(*g->end_reason)) : json(nullptr)},
+             {"players", json::array({{{"agent_id", g->player1},
+                                       {"name", g->player1_name},
+                                       {"noise", p1_is_agent1 ? m->noise1 : m->noise2}},
+                                      {{"agent_id", g->player2},
+                                       {"name", g->player2_name},
+                                       {"noise", p1_is_agent1 ? m->noise2 : m->noise1}}})},
+             {"ruleset", m->ruleset},
+             {"clock", m->clock},
+             {"mode", m->mode},
+             {"match_status", m->status},
              {"states", json::array()},
              {"shots", json::array()}};
-    putSeedFields(out, g.text(15), g.text(16), g.text(17), g.text(18));
-    auto s = db.prepare(
-        "SELECT id, seq, agent_id, state_json, time_left, time_left_opp, created_at FROM states "
-        "WHERE game_id=?1 ORDER BY seq");
-    s.args(id);
-    while (s.step()) {
-      json state = json::parse(s.text(3));
+    putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
+    for (const StateRow& s : readStates(db, id)) {
+      json state = json::parse(s.state_json);
       json balls = json::array();
       for (const json& b : state["balls"]) balls.push_back({b["id"], b["state"], b["x"], b["y"]});
-      out["states"].push_back({{"state_id", s.integer(0)},
-                               {"seq", s.integer(1)},
-                               {"to_move", s.isNull(2) ? json(nullptr) : json(s.integer(2))},
-                               {"time_left", s.real(4)},
-                               {"time_left_opp", s.real(5)},
+      out["states"].push_back({{"state_id", s.id},
+                               {"seq", s.seq},
+                               {"to_move", orNull(s.to_move)},
+                               {"time_left", s.time_left},
+                               {"time_left_opp", s.time_left_opp},
                                {"turn_type", state["turn_type"]},
                                {"cur_player_started", state["cur_player_started"]},
                                {"open_table", state["open_table"]},
                                {"solids", state["solids"]},
                                {"balls", std::move(balls)},
-                               {"created_at", s.real(6)}});
+                               {"created_at", s.created_at}});
     }
-    auto h = db.prepare(
-        "SELECT s.id, s.state_id, s.agent_id, s.a, s.b, s.theta, s.phi, s.v, s.na, s.nb, "
-        "s.ntheta, s.nphi, s.nv, s.cue_x, s.cue_y, s.ball, s.pocket, s.decision, s.time_spent, "
-        "s.result, s.foul, s.summary, st.seq FROM shots s JOIN states st ON st.id=s.state_id "
-        "WHERE s.game_id=?1 ORDER BY s.id");
-    h.args(id);
     int k = 0;
-    while (h.step()) {
-      const auto params = [&h](int col) {
-        return json{{"a", h.real(col)},
-                    {"b", h.real(col + 1)},
-                    {"theta", h.real(col + 2)},
-                    {"phi", h.real(col + 3)},
-                    {"v", h.real(col + 4)}};
-      };
-      const auto pocket = static_cast<physics::Pocket>(h.integer(16));
-      out["shots"].push_back({{"k", ++k},
-                              {"shot_id", h.integer(0)},
-                              {"state_id", h.integer(1)},
-                              {"seq", h.integer(22)},
-                              {"agent_id", h.integer(2)},
-                              {"intended", params(3)},
-                              {"executed", h.isNull(8) ? json(nullptr) : params(8)},
-                              {"cue_x", h.real(13)},
-                              {"cue_y", h.real(14)},
-                              {"ball", h.integer(15)},
-                              {"pocket", std::string(physics::pocketName(pocket))},
-                              {"decision", h.integer(17)},
-                              {"time_spent", h.real(18)},
-                              {"result", h.text(19)},
-                              {"foul", h.integer(20) != 0},
-                              {"summary", h.isNull(21) ? json(nullptr) : json::parse(h.text(21))}});
+    for (const ShotRow& h : readShots(db, id)) {
+      out["shots"].push_back(
+          {{"k", ++k},
+           {"shot_id", h.id},
+           {"state_id", h.state_id},
+           {"seq", h.state_seq},
+           {"agent_id", h.agent_id},
+           {"intended", shotParamsJson(h.intended.params)},
+           {"executed", h.executed ? shotParamsJson(*h.executed) : json(nullptr)},
+           {"cue_x", h.intended.cue_x},
+           {"cue_y", h.intended.cue_y},
+           {"ball", h.intended.ball},
+           {"pocket", std::string(physics::pocketName(h.intended.pocket))},
+           {"decision", static_cast<int>(h.intended.decision)},
+           {"time_spent", h.time_spent},
+           {"result", h.result},
+           {"foul", h.foul},
+           {"summary", h.summary ? json::parse(*h.summary) : json(nullptr)}});
     }
     return Response::json(dumpJson(out));
   }
