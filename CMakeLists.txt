@@ -35,13 +35,28 @@ if(GHOSTBALL_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Every component includes the others as "component/header.h" from the repository root.
+# Every component includes the others as "component/header.h", but never through the repository
+# root: each target's include path holds only its own headers (ghostball_headers,
+# cmake/headers.cmake), and it reaches another library's only by linking it.
 set(GHOSTBALL_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+include(cmake/include_graph.cmake)
+include(cmake/headers.cmake)
 
 add_subdirectory(physics)
 add_subdirectory(rules)
 add_subdirectory(protocol)
 add_subdirectory(agent)
+# agent/ is being changed on another branch (the 9-ball players): until it merges, its
+# libraries' headers are declared here, and the repository root its CMakeLists.txt still puts on
+# ghostball_agent's include path is taken off. At the merge these lines move into
+# agent/CMakeLists.txt and agent/client/CMakeLists.txt, replacing that
+# target_include_directories line.
+ghostball_drop_root_include(ghostball_agent)
+ghostball_headers(ghostball_agent
+  DIRS agent/shots agent/position agent/break agent/inverse agent/planner
+  HEADERS agent/players.h agent/retry_policy.h)
+ghostball_headers(ghostball_agent_client)
+ghostball_headers(ghostball_agent_xmlrpc)
 add_subdirectory(server-sim)
 add_subdirectory(cli)
 if(GHOSTBALL_FUZZ)
@@ -52,8 +67,8 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
 
+ghostball_check_no_root_include()
 # The include graph (cmake/include_graph.cmake), checked by the ctest build_includes_follow_links.
-include(cmake/include_graph.cmake)
 ghostball_write_include_graph(${CMAKE_BINARY_DIR}/include_graph.txt)
 add_test(NAME build_includes_follow_links COMMAND ${CMAKE_COMMAND}
   -DGRAPH=${CMAKE_BINARY_DIR}/include_graph.txt -DROOT=${GHOSTBALL_ROOT}

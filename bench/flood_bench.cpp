@@ -21,12 +21,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include "hostile_support.h"  // tests/, on its include path
 #include "server-sim/http/http_server.h"
 #include "server-sim/server.h"
 #include "server-sim/xmlrpc/api_pl_route.h"
 #include "server-sim/xmlrpc/server_backend.h"
 #include "server-sim/xmlrpc/xmlrpc_api.h"
-#include "tests/hostile_support.h"
 #include "tests/support/bot.h"
 
 using namespace ghostball;

@@ -2,7 +2,7 @@
 add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp oracle.cpp bench.cpp bench_planner.cpp
   analyze.cpp plan.cpp eval_runner.cpp eval_report.cpp eval_offbreak.cpp eval_match.cpp
   eval_runout.cpp eval_positions.cpp eval_break.cpp table_svg.cpp)
-target_include_directories(ghostball_tools PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_tools HEADERS cli/eval.h cli/fnv1a.h)
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   nlohmann_json::nlohmann_json
   PRIVATE ZLIB::ZLIB ghostball_warnings)
@@ -11,11 +11,12 @@ target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules g
 # shots with rules::replayShot and reads the records file (ghostball_records, no server). Its SVG writer
 # (table_svg.cpp) is in ghostball_tools, where `ghostball analyze` draws with it too.
 add_library(ghostball_render render.cpp)
-target_include_directories(ghostball_render PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_render)
 target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_records CLI11::CLI11
   PRIVATE ghostball_warnings)
 
 add_executable(ghostball main.cpp match.cpp selfplay.cpp eval_cli.cpp)
+ghostball_headers(ghostball)
 target_link_libraries(ghostball PRIVATE ghostball_tools ghostball_render ghostball_agent
   ghostball_protocol CLI11::CLI11 ghostball_warnings)
 # `ghostball match` runs the ghostball-server and ghostball-agent executables of the same build

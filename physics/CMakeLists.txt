@@ -16,5 +16,6 @@ add_library(ghostball_physics
   table_codec.cpp
   table_state.cpp
 )
-target_include_directories(ghostball_physics PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_physics HEADERS physics/constants.h physics/seed_mix.h
+  physics/shot_params.h physics/vec.h)
 target_link_libraries(ghostball_physics PUBLIC GSL::gsl PRIVATE ghostball_warnings)

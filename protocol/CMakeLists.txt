@@ -18,7 +18,7 @@ add_library(ghostball_protocol_wire
   messages.cpp
   xmlrpc_guard.cpp
 )
-target_include_directories(ghostball_protocol_wire PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_protocol_wire)
 target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_rules nlohmann_json::nlohmann_json
   PRIVATE ghostball_warnings)
 
@@ -28,6 +28,7 @@ add_library(ghostball_protocol
   client_connection.cpp
   connection_limits.cpp
 )
+ghostball_headers(ghostball_protocol)
 target_link_libraries(ghostball_protocol PUBLIC ghostball_protocol_wire Boost::headers
   Threads::Threads PRIVATE ghostball_warnings)
 

@@ -7,9 +7,10 @@ add_library(ghostball_rules
   names.cpp
   shot_replay.cpp
 )
-target_include_directories(ghostball_rules PUBLIC ${GHOSTBALL_ROOT})
 target_link_libraries(ghostball_rules PUBLIC ghostball_physics PRIVATE ghostball_warnings)
 # The game-state codec (issue 3, written separately) joins the library when it lands.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game_codec.cpp)
   target_sources(ghostball_rules PRIVATE game_codec.cpp)
 endif()
+# detail.h is the referees' shared internals: no other library sees it.
+ghostball_headers(ghostball_rules HEADERS rules/game_state.h PRIVATE_HEADERS rules/detail.h)

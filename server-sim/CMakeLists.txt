@@ -7,14 +7,14 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # The HTTP listener (Boost.Beast) with a route table; the viewer and the XML-RPC API mount on it.
 find_package(Threads REQUIRED)
 add_library(ghostball_http http/http_server.cpp)
-target_include_directories(ghostball_http PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_http)
 target_link_libraries(ghostball_http PUBLIC Boost::boost Threads::Threads
   PRIVATE ghostball_protocol nlohmann_json::nlohmann_json spdlog::spdlog ghostball_warnings)
 
 # The match engine: a match's game rules as pure functions (no sockets, SQL or threads), and the
 # match's secret its draws are keyed by (libsodium's BLAKE2b and CSPRNG).
 add_library(ghostball_match_engine match_engine.cpp match_secret.cpp)
-target_include_directories(ghostball_match_engine PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_match_engine)
 target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_rules
   ghostball_protocol_wire PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
@@ -22,14 +22,14 @@ target_link_libraries(ghostball_match_engine PUBLIC ghostball_physics ghostball_
 # query but the server's own) and a recorded shot as the viewer and `ghostball render --db` replay
 # it. No server in it.
 add_library(ghostball_records db.cpp game_store_reads.cpp viewer/recorded_shot.cpp)
-target_include_directories(ghostball_records PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_records)
 target_link_libraries(ghostball_records PUBLIC ghostball_rules PkgConfig::SQLITE3
   PRIVATE ghostball_protocol_wire nlohmann_json::nlohmann_json ghostball_warnings)
 
 add_library(ghostball_server game_store.cpp records.cpp agent_registry.cpp password.cpp
   credentials.cpp login_guard.cpp work_queue.cpp server.cpp server_requests.cpp server_admin.cpp
   verify_match.cpp)
-target_include_directories(ghostball_server PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_server PRIVATE_HEADERS server-sim/server_internal.h)
 target_link_libraries(ghostball_server PUBLIC ghostball_match_engine ghostball_records ghostball_protocol
   PkgConfig::SQLITE3 spdlog::spdlog PRIVATE PkgConfig::SODIUM ghostball_warnings)
 
@@ -46,7 +46,7 @@ add_custom_command(OUTPUT ${VIEWER_ASSETS_CPP}
   COMMENT "Embedding the viewer's assets" VERBATIM)
 add_library(ghostball_viewer viewer/viewer_api.cpp viewer/shot_replay.cpp
   ${VIEWER_ASSETS_CPP})
-target_include_directories(ghostball_viewer PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_viewer PRIVATE_HEADERS server-sim/viewer/assets.h)
 target_link_libraries(ghostball_viewer PUBLIC ghostball_server ghostball_http
   PRIVATE ghostball_warnings)
 

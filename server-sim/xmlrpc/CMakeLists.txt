@@ -4,10 +4,11 @@
 include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
 
 add_library(ghostball_xmlrpc_api xmlrpc_api.cpp)
-target_include_directories(ghostball_xmlrpc_api PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_xmlrpc_api HEADERS server-sim/xmlrpc/agent_backend.h)
 target_link_libraries(ghostball_xmlrpc_api PUBLIC ghostball_protocol ghostball_rules
   PRIVATE ghostball_xmlrpc_c ghostball_warnings)
 
 add_library(ghostball_xmlrpc_server server_backend.cpp api_pl_route.cpp)
+ghostball_headers(ghostball_xmlrpc_server)
 target_link_libraries(ghostball_xmlrpc_server PUBLIC ghostball_xmlrpc_api ghostball_server
   ghostball_http PRIVATE PkgConfig::SODIUM ghostball_warnings)
