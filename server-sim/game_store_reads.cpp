@@ -4,6 +4,19 @@ namespace ghostball::server {
 
 namespace {
 
+// Every row of `s`, or its first, read by `row`.
+template <class Row>
+std::vector<Row> allRows(Stmt& s, Row (*row)(const Stmt&)) {
+  std::vector<Row> out;
+  while (s.step()) out.push_back(row(s));
+  return out;
+}
+template <class Row>
+std::optional<Row> firstRow(Stmt& s, Row (*row)(const Stmt&)) {
+  if (!s.step()) return std::nullopt;
+  return row(s);
+}
+
 std::optional<std::int64_t> optInteger(const Stmt& s, int col) {
   return s.isNull(col) ? std::nullopt : std::optional<std::int64_t>(s.integer(col));
 }
@@ -92,47 +105,38 @@ std::vector<MatchRow> readMatches(Db& db, std::optional<std::int64_t> match_id,
                       "WHERE (?1 IS NULL OR m.id=?1) AND (?2 IS NULL OR m.tournament_id=?2) "
                       "ORDER BY m.id");
   s.args(match_id, tournament_id);
-  std::vector<MatchRow> out;
-  while (s.step()) out.push_back(matchRow(s));
-  return out;
+  return allRows(s, matchRow);
 }
 
 std::optional<MatchRow> readMatch(Db& db, std::int64_t match_id) {
   auto s = db.prepare(std::string(kMatchColumns) + "WHERE m.id=?1");
   s.args(match_id);
-  if (!s.step()) return std::nullopt;
-  return matchRow(s);
+  return firstRow(s, matchRow);
 }
 
 std::vector<GameRow> readGames(Db& db, std::optional<std::int64_t> match_id) {
   auto s = db.prepare(std::string(kGameColumns) +
                       "WHERE ?1 IS NULL OR g.match_id=?1 ORDER BY g.match_id, g.game_no");
   s.args(match_id);
-  std::vector<GameRow> out;
-  while (s.step()) out.push_back(gameRow(s));
-  return out;
+  return allRows(s, gameRow);
 }
 
 std::optional<GameRow> readGame(Db& db, std::int64_t game_id) {
   auto s = db.prepare(std::string(kGameColumns) + "WHERE g.id=?1");
   s.args(game_id);
-  if (!s.step()) return std::nullopt;
-  return gameRow(s);
+  return firstRow(s, gameRow);
 }
 
 std::vector<StateRow> readStates(Db& db, std::int64_t game_id) {
   auto s = db.prepare(std::string(kStateColumns) + "WHERE game_id=?1 ORDER BY seq");
   s.args(game_id);
-  std::vector<StateRow> out;
-  while (s.step()) out.push_back(stateRow(s));
-  return out;
+  return allRows(s, stateRow);
 }
 
 std::optional<StateRow> readState(Db& db, std::int64_t state_id) {
   auto s = db.prepare(std::string(kStateColumns) + "WHERE id=?1");
   s.args(state_id);
-  if (!s.step()) return std::nullopt;
-  return stateRow(s);
+  return firstRow(s, stateRow);
 }
 
 std::vector<ShotRow> readShots(Db& db, std::int64_t game_id) {
@@ -170,16 +174,13 @@ std::vector<ShotRow> readShots(Db& db, std::int64_t game_id) {
 
 std::vector<AgentRow> readAgents(Db& db) {
   auto s = db.prepare("SELECT id, name, config, owner FROM agents ORDER BY id");
-  std::vector<AgentRow> out;
-  while (s.step()) out.push_back(agentRow(s));
-  return out;
+  return allRows(s, agentRow);
 }
 
 std::optional<AgentRow> readAgent(Db& db, std::int64_t agent_id) {
   auto s = db.prepare("SELECT id, name, config, owner FROM agents WHERE id=?1");
   s.args(agent_id);
-  if (!s.step()) return std::nullopt;
-  return agentRow(s);
+  return firstRow(s, agentRow);
 }
 
 bool agentExists(Db& db, std::int64_t agent_id) {
