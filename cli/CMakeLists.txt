@@ -15,9 +15,15 @@ ghostball_headers(ghostball_render)
 target_link_libraries(ghostball_render PUBLIC ghostball_tools ghostball_records CLI11::CLI11
   PRIVATE ghostball_warnings)
 
+# The one child-process helper (posix_spawn): `ghostball match` and the tests that drive the
+# executables.
+add_library(ghostball_child_process child_process.cpp)
+ghostball_headers(ghostball_child_process)
+target_link_libraries(ghostball_child_process PRIVATE ghostball_warnings)
+
 add_executable(ghostball main.cpp match.cpp selfplay.cpp eval_cli.cpp)
 ghostball_headers(ghostball)
 target_link_libraries(ghostball PRIVATE ghostball_tools ghostball_render ghostball_agent
-  ghostball_protocol CLI11::CLI11 ghostball_warnings)
+  ghostball_protocol ghostball_child_process CLI11::CLI11 ghostball_warnings)
 # `ghostball match` runs the ghostball-server and ghostball-agent executables of the same build
 # tree (found relative to its own path), which the default build target builds.

@@ -1,11 +1,8 @@
 #include "cli/match.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -27,13 +24,12 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
+#include "cli/child_process.h"
 #include "protocol/admin_token.h"
 #include "protocol/client_connection.h"
 #include "protocol/display_text.h"
 #include "protocol/messages.h"
 #include "rules/names.h"
-
-extern char** environ;
 
 namespace ghostball::cli {
 namespace {
@@ -46,89 +42,35 @@ using SteadyClock = std::chrono::steady_clock;
 
 struct Child {
   std::string label;
-  pid_t pid = -1;
-  int out_fd = -1;      // its stdout, or -1
-  std::string pending;  // an unterminated line
-  bool exited = false;
-  int status = 0;
+  process::ChildProcess proc;
+  int out_fd = -1;  // its stdout, or -1
 };
 
 // Starts argv[0] (a path, or a name looked up in PATH) with stdout into a pipe (when `pipe_out`)
 // or into `log`, and stderr into `log`.
 Child spawn(const std::string& label, const std::vector<std::string>& args, const fs::path& log,
             bool pipe_out) {
-  Child c;
-  c.label = label;
-  int fds[2] = {-1, -1};
-  if (pipe_out && ::pipe(fds) != 0)
-    throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (pipe_out) {
-    posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
-    posix_spawn_file_actions_addclose(&fa, fds[0]);
-    posix_spawn_file_actions_addclose(&fa, fds[1]);
-  } else {
-    posix_spawn_file_actions_adddup2(&fa, 2, 1);
-  }
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const int rc = posix_spawnp(&c.pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (pipe_out) ::close(fds[1]);
-  if (rc != 0) {
-    if (pipe_out) ::close(fds[0]);
-    throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  }
-  if (pipe_out) {
-    c.out_fd = fds[0];
-    ::fcntl(c.out_fd, F_SETFL, ::fcntl(c.out_fd, F_GETFL) | O_NONBLOCK);
-  }
+  process::ChildIo io;
+  io.stderr_path = log.string();
+  io.stdout_pipe = pipe_out;
+  io.stdout_to_stderr = !pipe_out;
+  io.search_path = true;
+  Child c{label, process::ChildProcess(args, io)};
+  c.out_fd = c.proc.outFd();
   return c;
 }
 
 bool reap(Child& c) {
-  if (c.exited || c.pid <= 0) return c.exited;
-  int st = 0;
-  if (::waitpid(c.pid, &st, WNOHANG) == c.pid) {
-    c.exited = true;
-    c.status = st;
-  }
-  return c.exited;
+  return !c.proc.running();
 }
 
 void terminate(Child& c) {
-  if (c.pid <= 0 || reap(c)) return;
-  ::kill(c.pid, SIGTERM);
-  const auto until = SteadyClock::now() + std::chrono::seconds(5);
-  while (!reap(c) && SteadyClock::now() < until) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (!reap(c)) {
-    ::kill(c.pid, SIGKILL);
-    ::waitpid(c.pid, &c.status, 0);
-    c.exited = true;
-  }
+  c.proc.stop(SIGTERM, std::chrono::seconds(5));
 }
 
 // Complete lines read so far from the child's stdout.
 std::vector<std::string> readLines(Child& c) {
-  std::vector<std::string> out;
-  if (c.out_fd < 0) return out;
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = ::read(c.out_fd, buf, sizeof buf);
-    if (n <= 0) break;
-    c.pending.append(buf, static_cast<std::size_t>(n));
-  }
-  std::size_t start = 0;
-  for (std::size_t nl; (nl = c.pending.find('\n', start)) != std::string::npos; start = nl + 1) {
-    out.push_back(c.pending.substr(start, nl - start));
-  }
-  c.pending.erase(0, start);
-  return out;
+  return c.proc.readLines();
 }
 
 // key=value pairs of an agent event line.

@@ -41,7 +41,7 @@ target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics 
   ghostball_warnings)
 target_link_libraries(ghostball_tests PRIVATE ghostball_protocol)
 target_link_libraries(ghostball_tests PRIVATE ghostball_agent ghostball_match_engine
-  ghostball_round_trip)
+  ghostball_round_trip ghostball_child_process)
 # The end-to-end agent test runs `ghostball match` (a server and two agent processes).
 target_compile_definitions(ghostball_tests PRIVATE GHOSTBALL_CLI_BIN="$<TARGET_FILE:ghostball>")
 # The reconnect test runs ghostball-server and two ghostball-agent processes itself.
@@ -65,7 +65,7 @@ add_executable(ghostball_server_tests main.cpp server_tcp_test.cpp server_kill_t
   fair_play_test.cpp seed_reveal_test.cpp server_access_test.cpp)
 target_include_directories(ghostball_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_server_tests PRIVATE ghostball_server ghostball_bot
-  ghostball_agent_client
+  ghostball_agent_client ghostball_child_process
   ghostball_http
   ghostball_viewer Catch2::Catch2 ghostball_warnings)
 target_compile_definitions(ghostball_server_tests PRIVATE GHOSTBALL_CLI_EXE="$<TARGET_FILE:ghostball>")
@@ -95,7 +95,7 @@ add_executable(ghostball_xmlrpc_tests main.cpp xmlrpc_test.cpp xmlrpc_client_tes
   xmlrpc_fastfiz_client_test.cpp)
 target_include_directories(ghostball_xmlrpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_xmlrpc_tests PRIVATE ghostball_server ghostball_http ghostball_xmlrpc_c_client
-  Catch2::Catch2 ghostball_warnings)
+  ghostball_child_process Catch2::Catch2 ghostball_warnings)
 target_compile_definitions(ghostball_xmlrpc_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>"
   GHOSTBALL_AGENT_EXE="$<TARGET_FILE:ghostball-agent>")
@@ -109,7 +109,7 @@ add_executable(ghostball_hostile_tests main.cpp server_hostile_test.cpp http_hos
   server_faults_test.cpp)
 target_include_directories(ghostball_hostile_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_hostile_tests PRIVATE ghostball_server ghostball_http
-  ghostball_xmlrpc_server ghostball_bot Catch2::Catch2 ghostball_warnings)
+  ghostball_xmlrpc_server ghostball_bot ghostball_child_process Catch2::Catch2 ghostball_warnings)
 target_compile_definitions(ghostball_hostile_tests PRIVATE
   GHOSTBALL_SERVER_EXE="$<TARGET_FILE:ghostball-server>")
 add_dependencies(ghostball_hostile_tests ghostball-server)

@@ -8,9 +8,7 @@
 // their own and carry on.
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,9 +26,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/child_process.h"
 #include "process_support.h"
-
-extern char** environ;
 
 namespace {
 
@@ -39,57 +36,15 @@ using nlohmann::json;
 using namespace std::chrono_literals;
 using SteadyClock = std::chrono::steady_clock;
 
-// A child process with stdout and stderr in files.
-struct Proc {
-  pid_t pid = -1;
-  bool reaped = false;
-  int status = 0;
+using Proc = ghostball::process::ChildProcess;
 
-  // Still running (not exited, not killed)?
-  bool alive() {
-    if (pid <= 0 || reaped) return false;
-    if (::waitpid(pid, &status, WNOHANG) == pid) reaped = true;
-    return !reaped;
-  }
-  // Sends `sig` and waits for the process (SIGKILL after 5 s); the wait status.
-  int stop(int sig) {
-    if (pid <= 0) return status;
-    if (!reaped) {
-      ::kill(pid, sig);
-      const auto until = SteadyClock::now() + 5s;
-      while (alive() && SteadyClock::now() < until) std::this_thread::sleep_for(10ms);
-      if (!reaped) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, &status, 0);
-        reaped = true;
-      }
-    }
-    return status;
-  }
-};
-
+// A child process with stdout and stderr appended to files.
 Proc spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  Proc p;
-  const int rc = ::posix_spawn(&p.pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) p.pid = -1;
-  return p;
+  ghostball::process::ChildIo io;
+  io.stdout_path = out.string();
+  io.stderr_path = err.string();
+  return Proc(args, io);
 }
-
-// Kills whatever is still running when the test leaves early.
-struct Reaper {
-  std::vector<Proc*> procs;
-  ~Reaper() {
-    for (auto it = procs.rbegin(); it != procs.rend(); ++it) (*it)->stop(SIGKILL);
-  }
-};
 
 using test_support::freePort;
 using test_support::Run;
@@ -177,17 +132,16 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
                                                 "--fast-kdf",  "--log-level",
                                                 "info"};
 
-  Proc server, agents[2];
-  Reaper reaper{{&server, &agents[0], &agents[1]}};
+  Proc server, agents[2];  // whatever still runs when the test leaves early is stopped
 
   // The server is up when it has written its port file (our fixed port).
   const auto startServer = [&] {
     std::error_code ec;
     fs::remove(port_file, ec);
     server = spawn(server_args, dir / "server.out", dir / "server.log");
-    REQUIRE(server.pid > 0);
-    REQUIRE(waitFor([&] { return fs::exists(port_file) || !server.alive(); }, 15s));
-    REQUIRE(server.alive());
+    REQUIRE(server.pid() > 0);
+    REQUIRE(waitFor([&] { return fs::exists(port_file) || !server.running(); }, 15s));
+    REQUIRE(server.running());
     std::string bound;
     std::ifstream(port_file) >> bound;
     REQUIRE(bound == port_s);
@@ -204,7 +158,7 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
                        "--password", "pw-" + names[k], "--player", players[k], "--seed",
                        std::to_string(k + 1), "--log-level", "info"},
                       outs[k], dir / (names[k] + ".log"));
-    REQUIRE(agents[k].pid > 0);
+    REQUIRE(agents[k].pid() > 0);
   }
   REQUIRE(waitFor(
       [&] {
@@ -248,15 +202,15 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
   const auto gamesEnded = [&] {
     return countEvents(events(outs[0]), "game_ended") + countEvents(events(outs[1]), "game_ended");
   };
-  REQUIRE(waitFor([&] { return gamesEnded() >= 1 || !server.alive(); }, 60s, 2ms));
-  for (auto& a : agents) ::kill(a.pid, SIGSTOP);
-  REQUIRE(server.alive());
+  REQUIRE(waitFor([&] { return gamesEnded() >= 1 || !server.running(); }, 60s, 2ms));
+  for (auto& a : agents) a.signal(SIGSTOP);
+  REQUIRE(server.running());
   const int killed = server.stop(SIGKILL);
   REQUIRE(WIFSIGNALED(killed));
   REQUIRE(WTERMSIG(killed) == SIGKILL);
   std::size_t out_at_kill[2];
   for (int k = 0; k < 2; ++k) out_at_kill[k] = slurp(outs[k]).size();  // frozen: all so far
-  for (auto& a : agents) ::kill(a.pid, SIGCONT);
+  for (auto& a : agents) a.signal(SIGCONT);
 
   // The records as the crash left them.
   const json before = matchResults();
@@ -270,21 +224,21 @@ TEST_CASE("agent processes reconnect after the server is killed -9 and finish th
   for (const auto& [id, text] : exported_before)
     if (finished(text)) finished_before[id] = text;
   CHECK(static_cast<int>(finished_before.size()) == done_before);
-  for (auto& a : agents) REQUIRE(a.alive());
+  for (auto& a : agents) REQUIRE(a.running());
 
   // Restart on the same file and port; the agents find it again by themselves.
   startServer();
   REQUIRE(waitFor(
       [&] {
         const json m = matchResults();
-        return (m.is_object() && m.value("status", "") == "finished") || !server.alive() ||
-               !agents[0].alive() || !agents[1].alive();
+        return (m.is_object() && m.value("status", "") == "finished") || !server.running() ||
+               !agents[0].running() || !agents[1].running();
       },
       120s, 50ms));
-  REQUIRE(server.alive());
+  REQUIRE(server.running());
   // The same two processes, never restarted, are still there.
-  REQUIRE(agents[0].alive());
-  REQUIRE(agents[1].alive());
+  REQUIRE(agents[0].running());
+  REQUIRE(agents[1].running());
 
   const json after = matchResults();
   REQUIRE(after.is_object());

@@ -1,39 +1,23 @@
 // Shared pieces of the tests that drive the real executables (ghostball, ghostball-server,
 // ghostball-agent) as child processes over loopback: run a shell command and capture what it
-// prints, and find a free loopback port for a server to listen on.
+// prints (cli/child_process.h, the one child-process helper), and find a free loopback port for a
+// server to listen on.
 #pragma once
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdint>
-#include <cstdio>
 #include <string>
+
+#include "cli/child_process.h"
 
 namespace test_support {
 
-struct Run {
-  int status = -1;  // the exit status; -1 when the command did not start or did not exit
-  std::string output;
-};
-
-// `command` run by the shell: its standard output (redirect stderr in the command to see it) and
-// exit status.
-inline Run capture(const std::string& command) {
-  Run r;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
-    r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using Run = ghostball::process::Captured;
+using ghostball::process::capture;
 
 // `command`'s standard output and error together, as a user at a terminal would read them.
 inline Run run(const std::string& command) {

@@ -5,11 +5,10 @@
 
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <fstream>
 
+#include "cli/child_process.h"
 #include "process_support.h"
 #include "server-sim/db.h"
 #include "server_test_support.h"
@@ -21,23 +20,18 @@ using nlohmann::json;
 
 namespace {
 
+namespace process = ghostball::process;
 using test_support::freePort;
 
-pid_t spawnServer(const std::string& db, std::uint16_t port) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const std::string p = std::to_string(port);
-    ::execl(GHOSTBALL_SERVER_EXE, GHOSTBALL_SERVER_EXE, "serve", "--db", db.c_str(), "--port",
-            p.c_str(), "--log-level", "error", "--fast-kdf", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
+process::ChildProcess spawnServer(const std::string& db, std::uint16_t port) {
+  return process::ChildProcess({GHOSTBALL_SERVER_EXE, "serve", "--db", db, "--port",
+                                std::to_string(port), "--log-level", "error", "--fast-kdf"});
 }
 
 int runAdmin(const std::vector<std::string>& args) {
   std::string cmd = GHOSTBALL_SERVER_EXE;
   for (const auto& a : args) cmd += " '" + a + "'";
-  return std::system((cmd + " > /dev/null").c_str());
+  return process::capture(cmd + " > /dev/null").status;
 }
 
 // (game id, winner) of the finished games, straight from the file.
@@ -66,8 +60,8 @@ TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][k
                     "--seed", "5", "k1", "k2", "--credential", "k1=GB_TEST_BOT_PW", "--credential",
                     "k2=GB_TEST_BOT_PW"}) == 0);
   const auto port = freePort();
-  pid_t pid = spawnServer(db, port);
-  REQUIRE(pid > 0);
+  process::ChildProcess server = spawnServer(db, port);
+  REQUIRE(server.pid() > 0);
 
   IoThread io;
   std::vector<std::shared_ptr<server::Bot>> bots;
@@ -88,17 +82,14 @@ TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][k
     std::this_thread::sleep_for(20ms);
   }
   REQUIRE(before.size() >= 2);
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  REQUIRE(WIFSIGNALED(status));
+  REQUIRE(WIFSIGNALED(server.stop(SIGKILL)));
   const auto at_kill = finishedGames(db);
   REQUIRE(at_kill.size() >= before.size());
   if (at_kill.size() < static_cast<std::size_t>(games)) CHECK(matchStatus(db) == "running");
 
   // Restart on the same file and port: the bots reconnect and the match finishes.
-  pid = spawnServer(db, port);
-  REQUIRE(pid > 0);
+  server = spawnServer(db, port);
+  REQUIRE(server.pid() > 0);
   const auto until2 = std::chrono::steady_clock::now() + 180s;
   while (std::chrono::steady_clock::now() < until2 && matchStatus(db) != "finished")
     std::this_thread::sleep_for(50ms);
@@ -108,9 +99,7 @@ TEST_CASE("server: kill -9 mid-match, restart, the match completes", "[server][k
   // No finished game lost or changed.
   for (const auto& g : at_kill) CHECK(std::find(after.begin(), after.end(), g) != after.end());
   for (auto& b : bots) b->stop();
-  ::kill(pid, SIGTERM);
-  ::waitpid(pid, &status, 0);
-  CHECK(WIFEXITED(status));
+  CHECK(WIFEXITED(server.stop(SIGTERM)));
   CHECK(runAdmin({"results", "--db", db}) == 0);
   CHECK(runAdmin({"export-game", "--db", db, std::to_string(after.front().first)}) == 0);
 }
@@ -125,8 +114,8 @@ TEST_CASE("server: 10 kill -9s during a 40-game match lose 0 games", "[server][k
                     "--seed", "11", "q1", "q2", "--credential", "q1=GB_TEST_BOT_PW", "--credential",
                     "q2=GB_TEST_BOT_PW"}) == 0);
   const auto port = freePort();
-  pid_t pid = spawnServer(db, port);
-  REQUIRE(pid > 0);
+  process::ChildProcess server = spawnServer(db, port);
+  REQUIRE(server.pid() > 0);
   IoThread io;
   std::vector<std::shared_ptr<server::Bot>> bots;
   for (const char* name : {"q1", "q2"}) {
@@ -145,16 +134,13 @@ TEST_CASE("server: 10 kill -9s during a 40-game match lose 0 games", "[server][k
     const auto until = std::chrono::steady_clock::now() + 60s;
     while (finishedGames(db).size() < want && std::chrono::steady_clock::now() < until)
       std::this_thread::sleep_for(5ms);
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    REQUIRE(WIFSIGNALED(status));
+    REQUIRE(WIFSIGNALED(server.stop(SIGKILL)));
     ++kills;
     const auto now = finishedGames(db);
     for (const auto& g : seen) CHECK(std::find(now.begin(), now.end(), g) != now.end());
     seen = now;
-    pid = spawnServer(db, port);
-    REQUIRE(pid > 0);
+    server = spawnServer(db, port);
+    REQUIRE(server.pid() > 0);
   }
   const auto until = std::chrono::steady_clock::now() + 180s;
   while (std::chrono::steady_clock::now() < until && matchStatus(db) != "finished")
@@ -165,8 +151,5 @@ TEST_CASE("server: 10 kill -9s during a 40-game match lose 0 games", "[server][k
   CHECK(after.size() == static_cast<std::size_t>(games));
   for (const auto& g : seen) CHECK(std::find(after.begin(), after.end(), g) != after.end());
   for (auto& b : bots) b->stop();
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  CHECK(WIFEXITED(status));
+  CHECK(WIFEXITED(server.stop(SIGTERM)));
 }

@@ -111,8 +111,8 @@ TEST_CASE(
   Child agent(agentArgs(server.web.port()), (d / "out").string(), (d / "err").string(), d.string());
   REQUIRE(agent.waitExit(60s));
   INFO(slurp((d / "err").string()));
-  CHECK(WIFEXITED(agent.status));
-  CHECK(WEXITSTATUS(agent.status) == 3);
+  CHECK(WIFEXITED(agent.status()));
+  CHECK(WEXITSTATUS(agent.status()) == 3);
   std::lock_guard<std::mutex> lock(server.mu);
   CHECK(server.get_shots == 4);  // the fault, the wrong type, the bad i8, then the state
   // AIBase: the shot, 10 resubmissions of the same shot, then DEC_CONCEDE (4).
@@ -152,8 +152,8 @@ TEST_CASE("xmlrpc client: a file ./STOP ends the polling loop", "[xmlrpc][client
   CHECK(!agent.waitExit(200ms));  // still polling
   std::ofstream(d / "STOP") << "\n";
   REQUIRE(agent.waitExit(5s));
-  CHECK(WIFEXITED(agent.status));
-  CHECK(WEXITSTATUS(agent.status) == 0);
+  CHECK(WIFEXITED(agent.status()));
+  CHECK(WEXITSTATUS(agent.status()) == 0);
   std::lock_guard<std::mutex> lock(server.mu);
   CHECK(server.submits.empty());
 }

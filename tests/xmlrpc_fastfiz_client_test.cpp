@@ -54,7 +54,7 @@ TEST_CASE("xmlrpc: xmlrpc-c's own client (FastFiz's stack) registers, polls and 
 
   const std::string cmd = std::string(GHOSTBALL_SERVER_EXE) + " create-match --db '" + db +
                           "' --games 1 --clock 60 ff1 ff2 > /dev/null";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  REQUIRE(ghostball::process::capture(cmd).status == 0);
   std::map<std::string, xmlrpc_c::value> shot;
   for (int i = 0; i < 500; ++i) {
     const auto g = rpc(client, url, "get_shot", "is", a1, "secret1");
@@ -113,7 +113,7 @@ TEST_CASE("xmlrpc: a legacy client polling every P seconds pays at most P per tu
         rpc(client, url, "register_agent", "ssss", names[k].c_str(), "", passwords[k].c_str(), ""));
   const std::string cmd = std::string(GHOSTBALL_SERVER_EXE) + " create-match --db '" + db +
                           "' --games 1 --clock 600 lp1 lp2 > /dev/null";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  REQUIRE(ghostball::process::capture(cmd).status == 0);
 
   // Both clients in loop-wait, interleaved on this thread: after a submission a client polls
   // again at once; an empty answer puts it to sleep for P. Client 2 starts half a period later.

@@ -91,7 +91,7 @@ struct ServerProcess {
   int admin(const std::vector<std::string>& args) const {
     std::string cmd = GHOSTBALL_SERVER_EXE;
     for (const auto& a : args) cmd += " '" + a + "'";
-    return std::system((cmd + " > /dev/null").c_str());
+    return ghostball::process::capture(cmd + " > /dev/null").status;
   }
   std::string matchStatus() const {
     ghostball::server::Db d(db);
@@ -349,13 +349,13 @@ TEST_CASE("xmlrpc: ghostball-agent --xmlrpc plays a full match against a JSON ag
       (d / "js.out").string(), (d / "js.err").string());
   // The JSON agent leaves after both games have ended; the match is finished by then.
   REQUIRE(js.waitExit(180s));
-  CHECK(WIFEXITED(js.status));
-  CHECK(WEXITSTATUS(js.status) == 0);
+  CHECK(WIFEXITED(js.status()));
+  CHECK(WEXITSTATUS(js.status()) == 0);
   CHECK(server.matchStatus() == "finished");
   // The XML-RPC agent plays until told to stop (SIGTERM), and then exits cleanly.
   xr.terminate();
-  CHECK(WIFEXITED(xr.status));
-  CHECK(WEXITSTATUS(xr.status) == 0);
+  CHECK(WIFEXITED(xr.status()));
+  CHECK(WEXITSTATUS(xr.status()) == 0);
   INFO(slurp((d / "xr.err").string()));
 
   // Both games were played to an end by shots, not by clocks or crashes, and xr took part.

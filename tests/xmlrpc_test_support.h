@@ -25,6 +25,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include "cli/child_process.h"
+
 namespace xmlrpc_test {
 
 namespace asio = boost::asio;
@@ -43,47 +45,24 @@ inline std::filesystem::path tempDir(const std::string& tag) {
   return p;
 }
 
-// A child process; stdout and stderr go to files. SIGTERM and a wait on destruction.
-struct Child {
-  pid_t pid = -1;
-  int status = 0;
-  bool reaped = false;
-
+// A child process; stdout and stderr go to files written afresh, in `cwd` when given. Stopped
+// (SIGTERM, then SIGKILL) on destruction.
+struct Child : ghostball::process::ChildProcess {
   Child(const std::vector<std::string>& argv, const std::string& out, const std::string& err,
-        const std::string& cwd = "") {
-    pid = ::fork();
-    if (pid == 0) {
-      if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
-      if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr))
-        ::_exit(126);
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
+        const std::string& cwd = "")
+      : ChildProcess(argv, files(out, err, cwd)) {}
+  int terminate() { return stop(); }
+
+ private:
+  static ghostball::process::ChildIo files(const std::string& out, const std::string& err,
+                                           const std::string& cwd) {
+    ghostball::process::ChildIo io;
+    io.stdout_path = out;
+    io.stderr_path = err;
+    io.truncate = true;
+    io.cwd = cwd;
+    return io;
   }
-  // Waits up to `limit` for the child to exit by itself.
-  bool waitExit(std::chrono::milliseconds limit) {
-    const auto until = std::chrono::steady_clock::now() + limit;
-    while (!reaped && std::chrono::steady_clock::now() < until) {
-      if (::waitpid(pid, &status, WNOHANG) == pid) reaped = true;
-      if (!reaped) std::this_thread::sleep_for(10ms);
-    }
-    return reaped;
-  }
-  int terminate() {
-    if (!reaped && pid > 0) {
-      ::kill(pid, SIGTERM);
-      if (!waitExit(10s)) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, &status, 0);
-        reaped = true;
-      }
-    }
-    return status;
-  }
-  ~Child() { terminate(); }
 };
 
 inline int readPortFile(const std::string& path, std::chrono::milliseconds limit = 10s) {
