@@ -144,7 +144,7 @@ std::vector<std::int64_t> GameStore::matchIds(std::string_view status) {
 std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   auto s = db_->prepare(
       "SELECT agent1, agent2, games, ruleset, noise1, noise2, clock, mode, secret, status, "
-      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
+      "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), game_type "
       "FROM matches m WHERE id=?1");
   s.args(match_id);
   if (!s.step()) return std::nullopt;
@@ -166,6 +166,12 @@ std::optional<StoredMatch> GameStore::loadMatch(std::int64_t match_id) {
   m.secret = *secret;
   out.status = s.text(9);
   out.games_done = static_cast<int>(s.integer(10));
+  const auto game = s.integer(11);
+  if (game != static_cast<int>(rules::GameType::kEightBall) &&
+      game != static_cast<int>(rules::GameType::kNineBall))
+    throw std::runtime_error("match " + std::to_string(match_id) + ": unknown game type " +
+                             std::to_string(game));
+  m.game = static_cast<rules::GameType>(game);
   s.run();
   return out;
 }
@@ -301,7 +307,10 @@ void GameStore::insertAgentIfNew(const std::string& name, const std::string& con
 std::optional<json> GameStore::matchStatus(std::int64_t match_id) {
   const auto m = readMatch(*db_, match_id);
   if (!m) return std::nullopt;
-  json out{{"match_id", match_id}, {"status", m->status}, {"games", m->games}};
+  json out{{"match_id", match_id},
+           {"status", m->status},
+           {"games", m->games},
+           {"game", gameColumnName(m->game_type)}};
   putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
   json games = json::array();
   int done = 0;
@@ -334,12 +343,12 @@ std::int64_t insertMatchRow(Db& db, const MatchSpec& spec, std::int64_t a1, std:
                             const MatchSecret& secret) {
   db.prepare(
         "INSERT INTO matches(tournament_id, agent1, agent2, games, ruleset, noise1, noise2, "
-        "clock, mode, status, created_at, secret, seed_commitment, seed_origin) "
-        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13)")
+        "clock, mode, status, created_at, secret, seed_commitment, seed_origin, game_type) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 'scheduled', ?10, ?11, ?12, ?13, ?14)")
       .args(spec.tournament_id, a1, a2, spec.games, rules::rulesetName(spec.ruleset),
             physics::formatNoise(spec.noise1), physics::formatNoise(spec.noise2), spec.clock,
             matchModeName(spec.mode), nowEpoch(), secretHex(secret), commitmentHex(secret),
-            spec.seed ? "pinned" : "secret")
+            spec.seed ? "pinned" : "secret", static_cast<int>(spec.game))
       .run();
   return db.lastInsertId();
 }

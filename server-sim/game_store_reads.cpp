@@ -25,7 +25,7 @@ std::optional<std::int64_t> optInteger(const Stmt& s, int col) {
 constexpr const char* kMatchColumns =
     "SELECT m.id, m.tournament_id, m.agent1, m.agent2, a1.name, a2.name, m.games, m.ruleset, "
     "m.noise1, m.noise2, m.clock, m.mode, m.status, m.secret, m.seed_commitment, m.seed_origin, "
-    "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished') "
+    "(SELECT COUNT(*) FROM games g WHERE g.match_id=m.id AND g.status='finished'), m.game_type "
     "FROM matches m LEFT JOIN agents a1 ON a1.id=m.agent1 LEFT JOIN agents a2 ON a2.id=m.agent2 ";
 
 MatchRow matchRow(const Stmt& s) {
@@ -47,6 +47,7 @@ MatchRow matchRow(const Stmt& s) {
   m.seed_commitment = s.text(14);
   m.seed_origin = s.text(15);
   m.games_done = s.integer(16);
+  m.game_type = s.integer(17);
   return m;
 }
 

@@ -26,6 +26,7 @@ struct MatchRow {
   std::int64_t agent1 = 0, agent2 = 0;
   std::string agent1_name, agent2_name;
   std::int64_t games = 0;
+  std::int64_t game_type = 1;  // rules::GameType as recorded (gameColumnName, records.h)
   std::string ruleset, noise1, noise2;
   double clock = 0.0;
   std::string mode;

@@ -61,6 +61,10 @@ MatchSpec matchSpecFromJson(const json& a) {
       if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
         throw std::invalid_argument("games: an integer 1..100000");
       m.games = v.get<int>();
+    } else if (k == "game") {
+      auto g = v.is_string() ? rules::gameTypeFromName(v.get<std::string>()) : std::nullopt;
+      if (!g) throw std::invalid_argument("game: eight or nine");
+      m.game = *g;
     } else if (k == "ruleset") {
       auto r = v.is_string() ? rules::rulesetFromName(v.get<std::string>()) : std::nullopt;
       if (!r) throw std::invalid_argument("ruleset: fastfiz or bca");
@@ -88,7 +92,15 @@ MatchSpec matchSpecFromJson(const json& a) {
   if ((!m.agent1.id && m.agent1.name.empty()) || (!m.agent2.id && m.agent2.name.empty()))
     throw std::invalid_argument("two agents are required (agents: [a, b])");
   if (m.agent1 == m.agent2) throw std::invalid_argument("an agent cannot play itself");
+  if (m.game == rules::GameType::kNineBall && m.ruleset != rules::Ruleset::kFastFiz)
+    throw std::invalid_argument("ruleset: 9-ball has only the fastfiz ruleset");
   return m;
+}
+
+std::string_view gameColumnName(std::int64_t game_type) {
+  return game_type == static_cast<int>(rules::GameType::kNineBall)
+             ? rules::gameTypeName(rules::GameType::kNineBall)
+             : rules::gameTypeName(rules::GameType::kEightBall);
 }
 
 void putSeedFields(json& out, std::string_view status, const std::string& secret_hex,
@@ -160,8 +172,13 @@ json results(Db& db, std::optional<std::int64_t> match_id,
   };
   std::map<std::int64_t, Row> rows;
   for (const MatchRow& m : readMatches(db, match_id, tournament_id)) {
-    json match{{"match_id", m.id},           {"status", m.status}, {"games", m.games},
-               {"games_done", m.games_done}, {"mode", m.mode},     {"agent1", m.agent1_name},
+    json match{{"match_id", m.id},
+               {"status", m.status},
+               {"games", m.games},
+               {"games_done", m.games_done},
+               {"game", gameColumnName(m.game_type)},
+               {"mode", m.mode},
+               {"agent1", m.agent1_name},
                {"agent2", m.agent2_name}};
     putSeedFields(match, m.status, m.secret, m.seed_commitment, m.seed_origin);
     out["matches"].push_back(std::move(match));
@@ -232,6 +249,7 @@ std::optional<json> exportGame(Db& db, std::int64_t game_id) {
            {"end_reason", orNull(g->end_reason)},
            {"started_at", g->started_at},
            {"ended_at", orNull(g->ended_at)},
+           {"game", gameColumnName(m->game_type)},
            {"ruleset", m->ruleset},
            {"noise_player1", p1_is_agent1 ? m->noise1 : m->noise2},
            {"noise_player2", p1_is_agent1 ? m->noise2 : m->noise1},

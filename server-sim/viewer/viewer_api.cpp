@@ -66,11 +66,17 @@ class Api {
     Db& db = open();
     json out{{"matches", json::array()}};
     for (const MatchRow& m : readMatches(db)) {
-      json match{{"match_id", m.id},          {"agent1", m.agent1_name},
-                 {"agent2", m.agent2_name},   {"games", m.games},
-                 {"status", m.status},        {"ruleset", m.ruleset},
-                 {"clock", m.clock},          {"noise1", m.noise1},
-                 {"noise2", m.noise2},        {"tournament_id", orNull(m.tournament_id)},
+      json match{{"match_id", m.id},
+                 {"agent1", m.agent1_name},
+                 {"agent2", m.agent2_name},
+                 {"games", m.games},
+                 {"status", m.status},
+                 {"game", gameColumnName(m.game_type)},
+                 {"ruleset", m.ruleset},
+                 {"clock", m.clock},
+                 {"noise1", m.noise1},
+                 {"noise2", m.noise2},
+                 {"tournament_id", orNull(m.tournament_id)},
                  {"game_list", json::array()}};
       putSeedFields(match, m.status, m.secret, m.seed_commitment, m.seed_origin);
       out["matches"].push_back(std::move(match));
@@ -109,6 +115,7 @@ class Api {
                                       {{"agent_id", g->player2},
                                        {"name", g->player2_name},
                                        {"noise", p1_is_agent1 ? m->noise2 : m->noise1}}})},
+             {"game", gameColumnName(m->game_type)},
              {"ruleset", m->ruleset},
              {"clock", m->clock},
              {"mode", m->mode},
@@ -129,6 +136,10 @@ class Api {
                                {"cur_player_started", state["cur_player_started"]},
                                {"open_table", state["open_table"]},
                                {"solids", state["solids"]},
+                               {"fouls", state["fouls"]},
+                               {"fouls_opp", state["fouls_opp"]},
+                               {"fouls", state["fouls"]},
+                               {"fouls_opp", state["fouls_opp"]},
                                {"balls", std::move(balls)},
                                {"created_at", s.created_at}});
     }
