@@ -111,6 +111,15 @@ void putSeedFields(json& out, std::string_view status, const std::string& secret
   if (status == "finished") out["seed"] = secret_hex;
 }
 
+void putGameMatchFields(json& out, const MatchRow& m) {
+  out["game"] = gameColumnName(m.game_type);
+  out["ruleset"] = m.ruleset;
+  out["clock"] = m.clock;
+  out["mode"] = m.mode;
+  out["match_status"] = m.status;
+  putSeedFields(out, m.status, m.secret, m.seed_commitment, m.seed_origin);
+}
+
 json shotParamsJson(const physics::ShotParams& p) {
   return {{"a", p.a}, {"b", p.b}, {"theta", p.theta}, {"phi", p.phi}, {"v", p.v}};
 }
@@ -249,16 +258,11 @@ std::optional<json> exportGame(Db& db, std::int64_t game_id) {
            {"end_reason", orNull(g->end_reason)},
            {"started_at", g->started_at},
            {"ended_at", orNull(g->ended_at)},
-           {"game", gameColumnName(m->game_type)},
-           {"ruleset", m->ruleset},
            {"noise_player1", p1_is_agent1 ? m->noise1 : m->noise2},
            {"noise_player2", p1_is_agent1 ? m->noise2 : m->noise1},
-           {"clock", m->clock},
-           {"mode", m->mode},
-           {"match_status", m->status},
            {"states", json::array()},
            {"shots", json::array()}};
-  putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
+  putGameMatchFields(out, *m);
   for (const StateRow& s : readStates(db, game_id)) {
     out["states"].push_back({{"state_id", s.id},
                              {"seq", s.seq},

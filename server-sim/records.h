@@ -34,6 +34,7 @@
 #include "rules/names.h"
 #include "server-sim/agent_registry.h"
 #include "server-sim/db.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/match_engine.h"
 
 namespace ghostball::server {
@@ -72,6 +73,10 @@ MatchSpec matchSpecFromJson(const nlohmann::json& args);
 // always; the secret itself, as `seed`, only once the match has finished (status "finished").
 void putSeedFields(nlohmann::json& out, std::string_view status, const std::string& secret_hex,
                    const std::string& commitment, const std::string& origin);
+
+// What every view of a game (export-game, the viewer's /api/games/ID) shows of its match: game,
+// ruleset, clock, mode, match_status and the seed fields.
+void putGameMatchFields(nlohmann::json& out, const MatchRow& match);
 
 // Shot parameters {a, b, theta, phi, v} as export-game and the viewer show them.
 nlohmann::json shotParamsJson(const physics::ShotParams& p);

@@ -115,14 +115,9 @@ class Api {
                                       {{"agent_id", g->player2},
                                        {"name", g->player2_name},
                                        {"noise", p1_is_agent1 ? m->noise2 : m->noise1}}})},
-             {"game", gameColumnName(m->game_type)},
-             {"ruleset", m->ruleset},
-             {"clock", m->clock},
-             {"mode", m->mode},
-             {"match_status", m->status},
              {"states", json::array()},
              {"shots", json::array()}};
-    putSeedFields(out, m->status, m->secret, m->seed_commitment, m->seed_origin);
+    putGameMatchFields(out, *m);
     for (const StateRow& s : readStates(db, id)) {
       json state = json::parse(s.state_json);
       json balls = json::array();
