@@ -1,7 +1,9 @@
-// The server's records in SQLite (schema below, created on open) and the administration that
-// works on the file alone — so `ghostball-server create-match` and friends run with or without a
-// server on the same database (a running server picks up scheduled matches within its poll
-// interval). All functions expect the caller to serialise access to the Db.
+// The administration that works on the records file alone — so `ghostball-server create-match`
+// and friends run with or without a server on the same database (a running server picks up
+// scheduled matches within its poll interval) — and what every view of a match shows. No SQL
+// here: the game store reads (game_store_reads.h) and writes (game_store.h) the tables below,
+// which game_store.cpp creates and migrates. All functions expect the caller to serialise access
+// to the Db.
 //
 //   agents(id, name, config, owner, pwhash)                FastFiz's identity is (name, config);
 //                                                          pwhash NULL only in files of older
@@ -32,6 +34,7 @@
 #include "rules/names.h"
 #include "server-sim/agent_registry.h"
 #include "server-sim/db.h"
+#include "server-sim/game_store_reads.h"
 #include "server-sim/match_engine.h"
 
 namespace ghostball::server {
@@ -70,6 +73,13 @@ MatchSpec matchSpecFromJson(const nlohmann::json& args);
 // always; the secret itself, as `seed`, only once the match has finished (status "finished").
 void putSeedFields(nlohmann::json& out, std::string_view status, const std::string& secret_hex,
                    const std::string& commitment, const std::string& origin);
+
+// What every view of a game (export-game, the viewer's /api/games/ID) shows of its match: game,
+// ruleset, clock, mode, match_status and the seed fields.
+void putGameMatchFields(nlohmann::json& out, const MatchRow& match);
+
+// Shot parameters {a, b, theta, phi, v} as export-game and the viewer show them.
+nlohmann::json shotParamsJson(const physics::ShotParams& p);
 
 // Inserts a scheduled match (creating new agents through `provisioning`); returns its id.
 std::int64_t createMatch(Db& db, const MatchSpec& spec, AgentProvisioning& provisioning);
