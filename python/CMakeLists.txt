@@ -45,7 +45,6 @@ pybind11_add_module(ghostball_python MODULE NO_EXTRAS  # no LTO: the engine is b
   src/player_binding.cpp
   src/analysis_binding.cpp
 )
-ghostball_headers(ghostball_python HEADERS python/src/bindings.h)
 set_target_properties(ghostball_python PROPERTIES
   OUTPUT_NAME _ghostball
   LIBRARY_OUTPUT_DIRECTORY ${GHOSTBALL_PY_DIR})
