@@ -498,7 +498,9 @@ TEST_CASE("xmlrpc: scheduled agents cannot be claimed through get_shot(id, anyth
     const auto r = c.post(call("get_shot", i4(id) + str("anything")));
     CHECK(compact(r.body()) == value("<string>Bad password</string>"));
   }
-  // Nor by registering under the scheduled name first.
+  // Nor by registering under the scheduled name first (after hj1's backoff from the failed
+  // login above has passed: inside it the login is refused as overloaded, unchecked).
+  std::this_thread::sleep_for(150ms);
   const auto r = c.post(call("register_agent", str("hj1") + str("") + str("first") + str("")));
   CHECK(compact(r.body()) == value("<string>Bad password</string>"));
 }
