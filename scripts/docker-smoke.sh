@@ -11,7 +11,8 @@
 #   ports, the records on a named volume; SIGKILL the server container after the first
 #   finished game and start it again on the same volume; require all 4 games finished in
 #   `ghostball-server results`; export a game; GET /api/health from the host; print image
-#   sizes, layers and the time of every step. docker/README.md lists the steps.
+#   sizes, layers and the time of every step; with a configured build/release, install its
+#   Debian package (cpack) on a fresh debian:12 and use it. docker/README.md lists the steps.
 # Any failing step fails the script; the EXIT trap removes the containers and the volume and
 # stops the daemon by its PID.
 #
@@ -421,6 +422,25 @@ report_images() {
   done
 }
 
+# The Debian package of the build tree (cpack -G DEB, issue 17) on a fresh debian:12: apt installs
+# it with its declared dependencies, then the binaries run, the Python package imports and plans,
+# and `ghostball match` plays a game. Skipped without a configured build/release.
+deb_package() {
+  (cd build/release && rm -f ghostball_*.deb && cpack -G DEB >"$logs/cpack.log" 2>&1)
+  local deb
+  deb="$(basename "$(ls build/release/ghostball_*.deb)")"
+  timeout 900 "$docker_cli" run --rm --network host -v "$repo/build/release:/deb:ro" debian:12 \
+    bash -c "set -e; apt-get update -qq; apt-get install -y -qq /deb/$deb >/tmp/apt.log 2>&1 \
+      || { tail -20 /tmp/apt.log; exit 1; }
+      ghostball-server --help >/dev/null
+      cd /tmp && python3 -c 'import ghostball; t = ghostball.TableState.rack(1); \
+        print(\"import ghostball:\", ghostball.__file__, ghostball.simulate(t, (0, 0, 10, 270, 5)).pocketed, \
+              ghostball.plan(ghostball.GameState.rack(\"nine\", 1))[1][\"kind\"])'
+      ghostball match --games 1 --p1 greedy --p2 random --clock 60 | grep -E 'game 1/1: winner'" \
+    | tee "$logs/deb.txt"
+  echo "docker-smoke: $deb installed on a fresh debian:12 ($(wc -c <"build/release/$deb") bytes)"
+}
+
 stop_match() {
   save_container_logs
   timeout 120 "$compose_cli" -f "$compose_file" -p "$project" down -v --timeout 10
@@ -448,4 +468,7 @@ step "export a game" export_game
 step "viewer /api/health from the host" check_health
 step "image sizes" report_images
 step "compose down" stop_match
+if [ -f build/release/CMakeCache.txt ]; then
+  step "the .deb on a fresh debian:12 (apt install, import, a match)" deb_package
+fi
 echo "docker-smoke: OK"

@@ -173,7 +173,7 @@ void onSignal(int s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"ghostball-server: the reference 8-ball tournament server"};
+  CLI::App app{"ghostball-server: the reference 8- and 9-ball tournament server"};
   app.require_subcommand(1);
   std::string db = "ghostball.db";
   std::string log_level = "info";
