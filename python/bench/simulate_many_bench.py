@@ -3,9 +3,9 @@
     PYTHONPATH=build/release/python /usr/bin/python3 python/bench/simulate_many_bench.py \
         [--fixtures ../shared/fixtures/fastfiz/physics.json] [--repeats 3]
 
-For each physics.json category (the break tables, the random tables, ...) the category's shots
-from their own tables, 1 and 2 threads; shots/s is per wall second, best of the repeats. Compare
-with `ghostball bench physics` (its figures are per CPU second of one thread).
+The 1800 shots of physics.json, each from its own table (the 'fixtures' workload of
+`ghostball bench physics`), in one simulate_many call at 1 and 2 threads; shots/s per wall
+second, best of the repeats. `bench physics` reports per CPU second of its one thread.
 """
 
 import argparse
@@ -33,25 +33,18 @@ def best_rate(fn, shots, repeats):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fixtures", default=str(DEFAULT_FIXTURES))
-    ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--copies", type=int, default=40, help="times each shot is repeated")
+    ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
     cases = json.load(open(args.fixtures, encoding="utf-8"))["cases"]
-    by_table = {}
-    for c in cases:
-        if c["outcome"] != "ok" or c["category"] != "break":
-            continue
-        s = c["shot"]
-        by_table.setdefault(c["input"]["table_state"], []).append(
-            [s["a"], s["b"], s["theta"], s["phi"], s["v"]])
-    groups = [(ghostball.TableState.from_string(t), np.array(sh * args.copies, dtype=float))
-              for t, sh in by_table.items()]
-    total = sum(len(sh) for _, sh in groups)
-    print(f"breaks from physics.json: {len(groups)} tables, {total} shots per run")
+    # The workload of `ghostball bench physics --only fixtures`: every case from its own table.
+    tables = [ghostball.TableState.from_string(c["input"]["table_state"]) for c in cases]
+    shots = np.array([[c["shot"][k] for k in ("a", "b", "theta", "phi", "v")] for c in cases])
+    print(f"physics.json: {len(cases)} shots, each from its own table (bench physics' 'fixtures')")
     for threads in (1, 2):
-        rate = best_rate(lambda: [ghostball.simulate_many(t, sh, threads=threads)
-                                  for t, sh in groups], total, args.repeats)
-        print(f"simulate_many, {threads} thread{'s' if threads > 1 else ''}: {rate:,.0f} shots/s")
+        rate = best_rate(lambda: ghostball.simulate_many(tables, shots, threads=threads),
+                         len(cases), args.repeats)
+        print(f"simulate_many, {threads} thread{'s' if threads > 1 else ''}: {rate:,.0f} shots/s "
+              "(wall clock)")
     table = ghostball.TableState.from_string("1 0.028575 1 0 0.5 1.0 ")
     shot = (0.0, 0.0, 10.0, 90.0, 0.01)  # a tap: the engine's work is negligible
     n = 20000

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <thread>
@@ -41,6 +42,8 @@ struct SimResult {
 py::object optionalName(bool set, std::string_view name) {
   return set ? py::object(py::str(std::string(name))) : py::object(py::none());
 }
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The outcome codes of simulate_many, in the order of SimulateMany.OUTCOMES.
 enum Outcome : std::uint8_t { kOk = 0, kBadShot = 1, kPoolfizError = 2, kZeroVector = 3 };
@@ -94,8 +97,21 @@ SimResult simulateOne(const TableState& table, py::handle shot) {
   return r;
 }
 
-ManyResult simulateMany(const TableState& table, py::handle shots_arg, py::handle noise_arg,
+ManyResult simulateMany(py::handle table_arg, py::handle shots_arg, py::handle noise_arg,
                         std::uint64_t seed, int threads) {
+  // One table for every shot, or a sequence of N tables, shot i from table i.
+  std::vector<TableState> starts;
+  if (py::isinstance<TableState>(table_arg)) {
+    starts.push_back(py::cast<TableState>(table_arg));
+  } else if (py::isinstance<py::sequence>(table_arg)) {
+    for (py::handle t : py::reinterpret_borrow<py::sequence>(table_arg)) {
+      if (!py::isinstance<TableState>(t))
+        throw py::type_error("table: a TableState or a sequence of TableStates");
+      starts.push_back(py::cast<TableState>(t));
+    }
+  } else {
+    throw py::type_error("table: a TableState or a sequence of TableStates");
+  }
   const auto shots =
       py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(shots_arg);
   if (!shots || shots.ndim() != 2 || shots.shape(1) != 5)
@@ -106,7 +122,13 @@ ManyResult simulateMany(const TableState& table, py::handle shots_arg, py::handl
   for (py::ssize_t k = 0; k < 5 * n; ++k)
     if (!std::isfinite(shots.data()[k]))
       throw py::value_error("shots: row " + std::to_string(k / 5) + " is not finite");
-  const py::ssize_t balls = table.count;
+  if (starts.size() != 1 && static_cast<py::ssize_t>(starts.size()) != n)
+    throw py::value_error("table: one TableState, or one per shot (" + std::to_string(n) + ")");
+  // Tables of fewer balls are padded: position NaN, state 0 (NOT_IN_PLAY).
+  py::ssize_t balls = 0;
+  for (const TableState& t : starts) balls = std::max<py::ssize_t>(balls, t.count);
+  const TableState* start_of = starts.data();
+  const bool per_shot = starts.size() > 1;
   ManyResult r;
   r.positions = py::array_t<double>({n, balls, py::ssize_t{2}});
   r.states = py::array_t<std::uint8_t>({n, balls});
@@ -144,16 +166,17 @@ ManyResult simulateMany(const TableState& table, py::handle shots_arg, py::handl
             noise.apply(params, rng);
           }
           TableState& t = tables[i];
-          t = table;
+          t = start_of[per_shot ? i : 0];
           const physics::ShotOutcome out = sim->simulate(t, params);
           outcomes[i] = outcomeOf(out.error);
           bits[i] = out.precondition_bits;
           double* e = executed + 5 * i;
           e[0] = params.a, e[1] = params.b, e[2] = params.theta, e[3] = params.phi, e[4] = params.v;
           for (py::ssize_t k = 0; k < balls; ++k) {
-            positions[(i * balls + k) * 2] = t.balls[k].pos.x;
-            positions[(i * balls + k) * 2 + 1] = t.balls[k].pos.y;
-            states[i * balls + k] = static_cast<std::uint8_t>(t.balls[k].state);
+            const bool present = k < t.count;
+            positions[(i * balls + k) * 2] = present ? t.balls[k].pos.x : kNaN;
+            positions[(i * balls + k) * 2 + 1] = present ? t.balls[k].pos.y : kNaN;
+            states[i * balls + k] = present ? static_cast<std::uint8_t>(t.balls[k].state) : 0;
           }
         }
       }
@@ -304,7 +327,9 @@ void bindSimulate(py::module_& m) {
 
   m.def("simulate_many", &simulateMany, py::arg("table"), py::arg("shots"),
         py::arg("noise") = py::none(), py::arg("seed") = 0, py::arg("threads") = 0,
-        "Simulates each row of the (N, 5) array `shots` from `table`, with `noise` (None, a "
+        "Simulates each row of the (N, 5) array `shots` from `table` (one TableState, or a "
+        "sequence of N: shot i from table i, positions padded with NaN to the largest), with "
+        "`noise` (None, a "
         "Noise or a factor) drawn for shot i from (seed, i): the same results at any thread "
         "count. threads=0 uses every core; the GIL is released.");
 }

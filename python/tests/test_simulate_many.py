@@ -79,3 +79,20 @@ def test_bad_input_raises():
         ghostball.simulate_many(table, np.array([[0, 0, 10, 270, 5], [0, 0, 10, np.inf, 5]]))
     empty = ghostball.simulate_many(table, np.zeros((0, 5)))
     assert empty.positions.shape == (0, 16, 2)
+
+
+def test_one_table_per_shot(physics_cases):
+    cases = [c for c in physics_cases[::30] if c["outcome"] == "ok"]
+    tables = [ghostball.TableState.from_string(c["input"]["table_state"]) for c in cases]
+    shots = np.array([[c["shot"][k] for k in ("a", "b", "theta", "phi", "v")] for c in cases])
+    many = ghostball.simulate_many(tables, shots, threads=2)
+    widest = max(len(t) for t in tables)
+    assert many.positions.shape == (len(cases), widest, 2)
+    for i, case in enumerate(cases):
+        assert many.table(i).to_string() == case["output"]["table_state"], case["id"]
+        n = len(tables[i])
+        assert np.isnan(many.positions[i, n:]).all() and (many.states[i, n:] == 0).all()
+    with pytest.raises(ValueError, match="one per shot"):
+        ghostball.simulate_many(tables[:2], shots)
+    with pytest.raises(TypeError, match="TableState"):
+        ghostball.simulate_many([tables[0], "x"], shots[:2])
