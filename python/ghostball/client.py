@@ -4,7 +4,7 @@
     from ghostball.client import Agent, play
 
     class MyAgent(Agent):
-        def decide(self, state, noise):
+        def decide(self, state):
             return ghostball.Shot(theta=10, phi=270, v=4, cue_x=0.558, cue_y=1.9)
 
     play(MyAgent(), "127.0.0.1", 4590, name="me", password="s3cret")
@@ -16,6 +16,7 @@ lost. After SR_SHOT_IMPOSSIBLE the agent is asked again (FastFiz's reComputeShot
 after 10 such answers on one state it concedes. Every read and write has a deadline.
 """
 
+import inspect
 import json
 import socket
 import threading
@@ -38,10 +39,11 @@ class ProtocolError(RuntimeError):
 
 
 class Agent:
-    """Subclass and override decide(). `state` is a ghostball.GameState; `noise` the server's
-    noise as FastFiz's Noise string (a ghostball.Noise parses it). Return a ghostball.Shot."""
+    """Subclass and override decide(state) or decide(state, noise). `state` is a
+    ghostball.GameState; `noise` the server's noise as FastFiz's Noise string
+    (ghostball.Noise.from_string parses it). Return a ghostball.Shot."""
 
-    def decide(self, state, noise):
+    def decide(self, state, noise=None):
         raise NotImplementedError
 
     def game_ended(self, game_id, won, end_reason):
@@ -163,7 +165,20 @@ def _count_ended(agent, conn, tally, seen_ended):
     conn.notices.clear()
 
 
+def _decider(agent):
+    """agent.decide as a function of (state, noise), whether it takes the noise or not."""
+    try:
+        params = inspect.signature(agent.decide).parameters.values()
+    except (TypeError, ValueError):
+        return agent.decide
+    positional = [p for p in params if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    if len(positional) >= 2 or any(p.kind == p.VAR_POSITIONAL for p in params):
+        return agent.decide
+    return lambda state, noise: agent.decide(state)
+
+
 def _serve(agent, conn, games, tally, seen_ended, poll_ms):
+    decide = _decider(agent)
     # Submissions on each (game, state) that the server did not play: after SR_SHOT_IMPOSSIBLE
     # or a refusal the agent is asked again, MAX_RESUBMISSIONS times, then it concedes.
     retries = {}
@@ -187,7 +202,7 @@ def _serve(agent, conn, games, tally, seen_ended, poll_ms):
             if retries.get(key, 0) >= MAX_RESUBMISSIONS:
                 shot = Shot(decision=CONCEDE)
             else:
-                shot = agent.decide(state, reply["noise_info"])
+                shot = decide(state, reply["noise_info"])
         finally:
             stop.set()
             pinger.join()

@@ -81,3 +81,18 @@ def test_a_wrong_password_is_raised_at_once(server):
         play(GhostBallAgent(), "127.0.0.1", port, "carol", "wrong", games=1)
     assert raised.value.code == "bad_password"
     assert time.monotonic() - started < 10
+
+
+def test_decide_may_take_the_noise_or_not():
+    from ghostball.client import _decider
+
+    class One(GhostBallAgent):
+        def decide(self, state):
+            return ("one", state)
+
+    class Two(GhostBallAgent):
+        def decide(self, state, noise):
+            return ("two", state, noise)
+
+    assert _decider(One())("s", "1") == ("one", "s")
+    assert _decider(Two())("s", "1") == ("two", "s", "1")
