@@ -48,17 +48,6 @@ add_subdirectory(physics)
 add_subdirectory(rules)
 add_subdirectory(protocol)
 add_subdirectory(agent)
-# agent/ is being changed on another branch (the 9-ball players): until it merges, its
-# libraries' headers are declared here, and the repository root its CMakeLists.txt still puts on
-# ghostball_agent's include path is taken off. At the merge these lines move into
-# agent/CMakeLists.txt and agent/client/CMakeLists.txt, replacing that
-# target_include_directories line.
-ghostball_drop_root_include(ghostball_agent)
-ghostball_headers(ghostball_agent
-  DIRS agent/shots agent/position agent/break agent/inverse agent/planner
-  HEADERS agent/players.h agent/retry_policy.h)
-ghostball_headers(ghostball_agent_client)
-ghostball_headers(ghostball_agent_xmlrpc)
 add_subdirectory(server-sim)
 add_subdirectory(cli)
 if(GHOSTBALL_FUZZ)

@@ -35,7 +35,9 @@ add_library(ghostball_agent
   planner/break_choice.cpp
   planner/jpool_player.cpp
 )
-target_include_directories(ghostball_agent PUBLIC ${GHOSTBALL_ROOT})
+ghostball_headers(ghostball_agent
+  DIRS agent/shots agent/position agent/break agent/inverse agent/planner
+  HEADERS agent/players.h agent/retry_policy.h)
 find_package(Threads REQUIRED)
 target_link_libraries(ghostball_agent PUBLIC ghostball_physics ghostball_rules
   nlohmann_json::nlohmann_json Threads::Threads

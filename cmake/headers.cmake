@@ -69,18 +69,6 @@ function(ghostball_headers target)
   endif()
 endfunction()
 
-# Takes the repository root off a target's include paths (a folder's CMakeLists.txt that still
-# adds it, see the top-level CMakeLists.txt).
-function(ghostball_drop_root_include target)
-  foreach(prop INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES)
-    get_target_property(dirs ${target} ${prop})
-    if(dirs)
-      list(REMOVE_ITEM dirs ${GHOSTBALL_ROOT})
-      set_property(TARGET ${target} PROPERTY ${prop} ${dirs})
-    endif()
-  endforeach()
-endfunction()
-
 # Configure-time guard: a target of ours with the repository root (or a folder above a
 # component) on its include path would undo the above.
 function(ghostball_check_no_root_include)
