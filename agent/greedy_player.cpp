@@ -24,6 +24,8 @@ constexpr double D = physics::kCornerPocketInset;
 constexpr double S = physics::kSidePocketHalfWidth;
 constexpr double kMaxCutDegrees = 75.0;
 constexpr double kClearance = 2.0 * R + 1e-3;  // m, a ball closer than this to a path blocks it
+constexpr BallId kNineBallId = 9;
+constexpr double kMaxCombinationCutDegrees = 40.0;  // the lowest ball's cut onto the 9
 
 // Where a ball's centre must cross to drop (spec §1): the corner pocket line between the two
 // cushion lines, or the side pocket window on x = R / x = W − R.
@@ -186,6 +188,57 @@ std::vector<GhostShot> ghostShots(const physics::TableState& table, Vec2 cue,
   return out;
 }
 
+std::vector<GhostShot> nineBallCombinations(const physics::TableState& table, Vec2 cue,
+                                            BallId lowest) {
+  std::vector<GhostShot> out;
+  const physics::Ball* first = table.find(lowest);
+  const physics::Ball* nine = table.find(kNineBallId);
+  if (lowest == kNineBallId || first == nullptr || nine == nullptr ||
+      !physics::isInPlay(first->state) || !physics::isInPlay(nine->state)) {
+    return out;
+  }
+  for (const Window& w : kWindows) {
+    const Vec2 mid = (w.e1 + w.e2) * 0.5;
+    const Vec2 to_pocket = mid - nine->pos;
+    const double dist = norm(to_pocket);
+    if (dist < 1e-9) continue;
+    const Vec2 u9 = to_pocket / dist;
+    const Vec2 ghost9 = nine->pos - u9 * (2.0 * R);  // where the lowest must meet the 9
+    const Vec2 run = ghost9 - first->pos;
+    const double run_len = norm(run);
+    if (run_len < 1e-6 || !onTable(ghost9)) continue;
+    const Vec2 u1 = run / run_len;
+    const double cut9 = physics::radiansToDegrees(angleBetween(run, u9));
+    if (cut9 > kMaxCombinationCutDegrees) continue;
+    const Vec2 ghost1 = first->pos - u1 * (2.0 * R);  // the cue ball's centre at the first contact
+    if (!onTable(ghost1)) continue;
+    const Vec2 aim = ghost1 - cue;
+    const double aim_len = norm(aim);
+    if (aim_len < 1e-6) continue;
+    const double cut1 = physics::radiansToDegrees(angleBetween(aim, u1));
+    if (cut1 > kMaxCutDegrees) continue;
+    if (!pathClear(table, cue, ghost1, physics::kCueBall, lowest)) continue;
+    if (!pathClear(table, first->pos, ghost9, lowest, kNineBallId)) continue;
+    if (!pathClear(table, nine->pos, mid, physics::kCueBall, kNineBallId)) continue;
+    const double window = std::min(angleBetween(to_pocket, w.e1 - nine->pos),
+                                   angleBetween(to_pocket, w.e2 - nine->pos));
+    GhostShot g;
+    g.ball = kNineBallId;
+    g.pocket = w.pocket;
+    g.cue = cue;
+    g.ghost = ghost1;
+    g.phi = degrees(aim);
+    g.cut = cut1;
+    // A combination multiplies the two cuts' aiming errors and the two travels.
+    g.margin = window * std::cos(physics::degreesToRadians(cut1)) *
+               std::cos(physics::degreesToRadians(cut9)) / ((1.0 + aim_len) * (1.0 + run_len));
+    out.push_back(g);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const GhostShot& a, const GhostShot& b) { return a.margin > b.margin; });
+  return out;
+}
+
 std::optional<physics::ShotParams> aimParams(const physics::TableState& table, double phi,
                                              double v) {
   for (double theta : {5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0}) {
@@ -252,6 +305,7 @@ rules::GameShot GreedyPlayer::breakShot(const rules::GameState& state, const phy
   }
   // FastFiz's default break, then small variations, each checked once: the first that keeps the
   // table (SR_OK) is played, else the first legal one.
+  const bool nine = state.game_type == rules::GameType::kNineBall;
   std::optional<rules::GameShot> fallback;
   for (double v : {6.0, 7.0, 5.0, 8.0}) {
     for (double dphi : {0.0, 0.3, -0.3, 0.8, -0.8}) {
@@ -260,6 +314,8 @@ rules::GameShot GreedyPlayer::breakShot(const rules::GameState& state, const phy
       const Check r = check(sim_, state, s);
       if (!r.simulated) continue;
       if (!r.verdict.switch_sides && !r.verdict.game_over) return s;
+      // 9-ball: the 9 down on the break wins (spec §10.5).
+      if (nine && r.verdict.game_over && r.verdict.shooter_wins) return s;
       if (!fallback && !r.verdict.foul) fallback = s;
       if (budget.remainingSeconds() < 0.05) break;
     }
@@ -281,7 +337,14 @@ rules::GameShot GreedyPlayer::shot(const rules::GameState& state, const physics:
     cue = c->pos;
   }
 
-  const std::vector<GhostShot> candidates = ghostShots(table, cue, targets);
+  std::vector<GhostShot> candidates = ghostShots(table, cue, targets);
+  if (state.game_type == rules::GameType::kNineBall && targets.size() == 1) {
+    // 9-ball: the 9 by combination off the lowest ball wins, so the ones that line up are tried
+    // first (spec §10.5: any legal shot that drops the 9 wins).
+    std::vector<GhostShot> combos = nineBallCombinations(table, cue, targets.front());
+    if (combos.size() > kMaxCombinationChecks) combos.resize(kMaxCombinationChecks);
+    candidates.insert(candidates.begin(), combos.begin(), combos.end());
+  }
   int checks = 0;
   for (const GhostShot& g : candidates) {
     if (checks >= kMaxChecks || budget.remainingSeconds() < 0.05) break;

@@ -77,12 +77,14 @@ std::vector<GhostShot> ghostShots(const physics::TableState& table, physics::Vec
 
 // The best straight-in ghost-ball shot by pocket-window margin at a fixed speed, each candidate
 // checked by one noiseless simulation and rules::judgeShot (the first one that pockets legally
-// is played); a naive ball-in-hand placement (the cue put behind an object ball on the line to a
+// is played; in 9-ball the lowest ball's straight-in shots, after the 9 by combination when it
+// lines up); a naive ball-in-hand placement (the cue put behind an object ball on the line to a
 // pocket, or the best point of a grid); a legal break (FastFiz's default break, checked).
 class GreedyPlayer final : public Player {
  public:
   static constexpr double kSpeed = 2.5;  // m/s, the fixed cue speed of every pot attempt
   static constexpr int kMaxChecks = 12;  // simulations per decision at most
+  static constexpr std::size_t kMaxCombinationChecks = 2;  // 9-ball: 9 combinations tried first
   std::string_view name() const override { return "greedy"; }
 
  protected:
@@ -97,6 +99,12 @@ class GreedyPlayer final : public Player {
                                         const std::vector<physics::BallId>& targets);
   physics::Simulator sim_;
 };
+
+// 9-ball combinations on the 9: the cue ball sends `lowest` into the 9's ghost ball for a pocket,
+// both paths and the 9's run unobstructed; `ball` is the 9, `ghost` the lowest ball's ghost ball,
+// best first. Empty when the 9 is the lowest or not on the table.
+std::vector<GhostShot> nineBallCombinations(const physics::TableState& table, physics::Vec2 cue,
+                                            physics::BallId lowest);
 
 // The cue parameters of a ghost shot at speed v with the lowest cue elevation (from 5° up) that
 // passes the preconditions on `table`; nullopt if none does.

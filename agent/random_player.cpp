@@ -12,6 +12,7 @@ namespace {
 using physics::kBallRadius;
 
 constexpr double kPlacementMargin = 1e-6;  // m, inside the checkBallPlacement bounds
+constexpr double kPushOutShare = 0.3;      // of the 9-ball first shots played as a push-out
 
 bool behindLineRequired(const rules::GameState& s) {
   return s.turn_type == rules::TurnType::kBreak || s.turn_type == rules::TurnType::kBehindLine;
@@ -70,6 +71,10 @@ rules::GameShot RandomPlayer::shot(const rules::GameState& state, const physics:
     if ((attempt & 255) == 255 && budget.expired()) break;
   }
   if (!found) s.params = {0.0, 0.0, 60.0, uniform(0.0, 360.0), 2.0};  // steep: clears the rails
+  // 9-ball: the first shot after the break may be a push-out (spec §10.5); sometimes take it.
+  if (state.turn_type == rules::TurnType::kNineBallFirstShot && uniform(0.0, 1.0) < kPushOutShare) {
+    s.decision = rules::Decision::kNineBallPushOut;
+  }
 
   // A random call: an object ball in play and a pocket, or nothing (16/6).
   std::vector<physics::BallId> in_play;

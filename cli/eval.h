@@ -31,6 +31,7 @@ struct EvalOptions {
   int threads = 1;          // agent::PlayerOptions::threads
   std::string opponent = "conceder";
   std::string ruleset = "fastfiz";  // fastfiz | bca
+  std::string game = "eight";       // rules::gameTypeName: eight | nine
   double clock = 600.0;             // s per player per game (the tournament's); 0: no limit
   std::string json;                 // also write the results here
   std::string lost_positions;       // also write the positions of lost shot turns here
@@ -64,6 +65,11 @@ enum class LossCause : std::uint8_t { kExecution, kPosition, kSelection };
 inline constexpr int kLossCauses = 3;
 const char* lossCauseName(LossCause c);
 const char* turnLossName(TurnLoss l);
+// The table's and the JSON's name of a loss kind in `game`: 9-ball has no 8-ball, and its
+// kEightBall is the game lost outright (the third consecutive foul, spec §10.5).
+const char* turnLossName(TurnLoss l, rules::GameType game);
+// EvalOptions::game as the rules' type; throws std::invalid_argument for an unknown name.
+rules::GameType evalGameType(const EvalOptions& o);
 
 // A position in which a lost shot turn was decided (or the one before it), as a comment line and
 // a FastFiz GameState string: `eval runout` and `ghostball plan` read these back.
@@ -181,9 +187,10 @@ struct RunoutResult {
 RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState>& positions);
 void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
 
-// `count` mid-game 8-ball positions with a shot required: from seeded racks, greedy against
+// `count` mid-game positions of `game` with a shot required: from seeded racks, greedy against
 // greedy at E_FastFiz noise for a seeded number of turns; the clocks are set to 0 (no limit).
-std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed);
+std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed,
+                                                rules::GameType game = rules::GameType::kEightBall);
 
 // The lost-turn positions of `games` as a positions file (parsePositions reads it back); game i
 // of the run is tallies[i].

@@ -3,18 +3,23 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "rules/names.h"
 
 namespace ghostball::cli {
 namespace {
 
 void printRow(const char* name, const rules::GameShot& s, const agent::BreakMeasure& m) {
-  std::printf("%-16s %7.3f %7.3f %7.3f %8.3f %6.3f %6.3f %6.3f  %5.1f%% [%5.1f, %5.1f]  %5.1f%%\n",
-              name, s.params.a, s.params.b, s.params.theta, s.params.phi, s.params.v, s.cue_x,
-              s.cue_y, 100 * m.success.rate(), 100 * m.success.low(), 100 * m.success.high(),
-              100 * m.with_shot.rate());
+  std::printf(
+      "%-16s %7.3f %7.3f %7.3f %8.3f %6.3f %6.3f %6.3f  %5.1f%% [%5.1f, %5.1f]  %5.1f%%  %5.1f%%\n",
+      name, s.params.a, s.params.b, s.params.theta, s.params.phi, s.params.v, s.cue_x, s.cue_y,
+      100 * m.success.rate(), 100 * m.success.low(), 100 * m.success.high(),
+      100 * m.with_shot.rate(), 100 * m.pocketed.rate());
 }
 
 nlohmann::json toJson(const rules::GameShot& s, const agent::BreakMeasure& m) {
@@ -29,7 +34,8 @@ nlohmann::json toJson(const rules::GameShot& s, const agent::BreakMeasure& m) {
           {"samples", m.success.trials},
           {"success", m.success.rate()},
           {"ci95", {m.success.low(), m.success.high()}},
-          {"with_shot", m.with_shot.rate()}};
+          {"with_shot", m.with_shot.rate()},
+          {"pocketed", m.pocketed.rate()}};
 }
 
 }  // namespace
@@ -40,12 +46,16 @@ std::string breakSearchCommand(const BreakSearchCliOptions& o) {
     << " --particles " << o.search.particles << " --iterations " << o.search.iterations
     << " --samples " << o.search.samples << " --validation " << o.search.validation;
   if (o.ruleset != "fastfiz") c << " --ruleset " << o.ruleset;
+  if (o.game != "eight") c << " --game " << o.game;
   return c.str();
 }
 
 int runBreakSearch(BreakSearchCliOptions o) {
   o.search.noise = o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
   o.search.ruleset = o.ruleset == "bca" ? rules::Ruleset::kBca : rules::Ruleset::kFastFiz;
+  const std::optional<rules::GameType> game = rules::gameTypeFromName(o.game);
+  if (!game) throw std::invalid_argument("unknown game '" + o.game + "' (known: eight, nine)");
+  o.search.game = *game;
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -59,11 +69,11 @@ int runBreakSearch(BreakSearchCliOptions o) {
   std::printf("%d particles x %d iterations x %d samples; %lld simulations in %.1f s\n",
               o.search.particles, o.search.iterations, o.search.samples, r.simulations, secs);
   std::printf(
-      "success on a fresh validation set of %d racks x noise draws (noise x%g), 95%% "
-      "Wilson CI; 'shot': also a straight-in shot left\n",
-      o.search.validation, o.noise);
-  std::printf("%-16s %7s %7s %7s %8s %6s %6s %6s  %-21s  %6s\n", "break", "a mm", "b mm", "θ °",
-              "φ °", "V m/s", "x m", "y m", "success", "shot");
+      "success on a fresh validation set of %d %s racks x noise draws (noise x%g), 95%% "
+      "Wilson CI; 'shot': also a straight-in shot left; 'down': an object ball pocketed\n",
+      o.search.validation, o.game.c_str(), o.noise);
+  std::printf("%-16s %7s %7s %7s %8s %6s %6s %6s  %-21s  %6s  %6s\n", "break", "a mm", "b mm",
+              "θ °", "φ °", "V m/s", "x m", "y m", "success", "shot", "down");
   printRow("found", r.best, r.validation);
   printRow("fastfiz default", agent::fastFizDefaultBreak(), r.fastfiz_default);
   const std::vector<rules::GameShot> thesis = agent::thesisBreaks();
@@ -74,6 +84,7 @@ int runBreakSearch(BreakSearchCliOptions o) {
   if (!o.json.empty()) {
     nlohmann::json j;
     j["command"] = breakSearchCommand(o);
+    j["game"] = o.game;
     j["seconds"] = secs;
     j["found"] = toJson(r.best, r.validation);
     j["fastfiz_default"] = toJson(agent::fastFizDefaultBreak(), r.fastfiz_default);

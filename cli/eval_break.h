@@ -14,7 +14,8 @@ struct BreakSearchCliOptions {
   double noise = 1.0;  // × E_FastFiz; 0: none
   agent::BreakSearchOptions search;
   std::string ruleset = "fastfiz";
-  std::string json;  // also write the results here
+  std::string game = "eight";  // rules::gameTypeName: the rack broken
+  std::string json;            // also write the results here
 };
 
 // The command line that reproduces a search, for the stored break's provenance.

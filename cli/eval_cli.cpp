@@ -9,6 +9,7 @@
 #include "cli/eval.h"
 #include "cli/eval_break.h"
 #include "rules/game_codec.h"
+#include "rules/names.h"
 
 namespace ghostball::cli {
 
@@ -25,6 +26,7 @@ struct EvalCli {
   std::string runout_file;
   int positions_count = 100;
   std::uint64_t positions_seed = 1;
+  std::string positions_game = "eight";
   BreakSearchCliOptions break_o;
 };
 
@@ -43,7 +45,16 @@ void writeJson(const std::string& path, const std::string& text) {
 
 // The flags every eval command shares. `with_player`: --player/--params/--threads (match names
 // its two players instead and shares --params/--threads).
+// --game eight|nine, the one spelling of rules/names.h.
+CLI::Option* gameFlag(CLI::App* c, std::string& game) {
+  return c->add_option("--game", game, "eight | nine")
+      ->check(CLI::IsMember({std::string(rules::gameTypeName(rules::GameType::kEightBall)),
+                             std::string(rules::gameTypeName(rules::GameType::kNineBall))}))
+      ->capture_default_str();
+}
+
 void commonFlags(CLI::App* c, EvalOptions& o, bool with_games, bool with_player) {
+  gameFlag(c, o.game);
   if (with_games) {
     c->add_option("--games", o.games, "Games to play")
         ->check(CLI::Range(1, 1000000))
@@ -115,6 +126,7 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   c.positions->add_option("--seed", c.positions_seed, "Seed")->capture_default_str();
+  gameFlag(c.positions, c.positions_game);
 
   BreakSearchCliOptions& b = c.break_o;
   c.break_search = app.add_subcommand(
@@ -123,6 +135,7 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   c.break_search->add_option("--seed", b.search.seed, "Seed")->capture_default_str();
+  gameFlag(c.break_search, b.game);
   c.break_search->add_option("--particles", b.search.particles, "Swarm size")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
@@ -167,6 +180,15 @@ std::optional<int> runEvalCli(const EvalCli& c) {
   }
   if (*c.runout) {
     const std::vector<rules::GameState> positions = readPositionsFile(c.runout_file);
+    const rules::GameType game = evalGameType(c.runout_o);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      if (positions[i].game_type != game) {
+        throw std::invalid_argument(c.runout_file + ": position " + std::to_string(i + 1) +
+                                    " is a game of " +
+                                    std::string(rules::gameTypeName(positions[i].game_type)) +
+                                    ", not of --game " + c.runout_o.game);
+      }
+    }
     const RunoutResult r = evalRunout(c.runout_o, positions);
     printRunout(std::cout, c.runout_o, r);
     writeJson(c.runout_o.json, runoutJson(c.runout_o, r));
@@ -174,10 +196,13 @@ std::optional<int> runEvalCli(const EvalCli& c) {
     return 0;
   }
   if (*c.positions) {
-    std::cout << "# " << c.positions_count << " mid-game 8-ball positions with a shot required: "
+    const rules::GameType game = *rules::gameTypeFromName(c.positions_game);
+    const bool nine = game == rules::GameType::kNineBall;
+    std::cout << "# " << c.positions_count << " mid-game " << (nine ? "9-ball" : "8-ball")
+              << " positions with a shot required: "
               << "ghostball eval positions --count " << c.positions_count << " --seed "
-              << c.positions_seed << "\n";
-    for (const rules::GameState& s : generatePositions(c.positions_count, c.positions_seed)) {
+              << c.positions_seed << (nine ? " --game nine" : "") << "\n";
+    for (const rules::GameState& s : generatePositions(c.positions_count, c.positions_seed, game)) {
       std::cout << rules::formatGameState(s) << "\n";
     }
     return 0;

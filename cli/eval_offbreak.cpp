@@ -76,8 +76,9 @@ void printOffBreak(std::ostream& os, const EvalOptions& o, const OffBreakResult&
      << std::setprecision(1) << r.seconds << " s\n\n";
   os << std::left << std::setw(24) << "off-break wins" << withCi(r.wins) << "\n";
   for (int k = 1; k < kTurnLossKinds; ++k) {
-    os << std::left << std::setw(24) << (std::string("lost: ") + turnLossName(TurnLoss(k)))
-       << r.losses[k] << "\n";
+    os << std::left << std::setw(24)
+       << (std::string("lost: ") + turnLossName(TurnLoss(k), evalGameType(o))) << r.losses[k]
+       << "\n";
   }
   os << std::left << std::setw(24) << "games lost on time" << r.games_lost_on_time << "\n";
   os << std::left << std::setw(24) << "breaks keeping the turn" << r.break_kept << " / "
@@ -120,7 +121,8 @@ std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const ch
   j["games"] = r.games;
   j["off_break_wins"] = proportionJson(r.wins);
   json losses;
-  for (int k = 1; k < kTurnLossKinds; ++k) losses[turnLossName(TurnLoss(k))] = r.losses[k];
+  for (int k = 1; k < kTurnLossKinds; ++k)
+    losses[turnLossName(TurnLoss(k), evalGameType(o))] = r.losses[k];
   j["losses"] = losses;
   j["games_lost_on_time"] = r.games_lost_on_time;
   j["shots"] = r.shots;

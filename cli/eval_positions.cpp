@@ -47,9 +47,11 @@ std::vector<rules::GameState> parsePositions(const std::string& text, const std:
   return out;
 }
 
-std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed) {
+std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed,
+                                                rules::GameType game) {
   std::vector<rules::GameState> out;
   agent::LocalGameOptions lo;  // E_FastFiz noise, FastFiz rules, no clock
+  lo.game = game;
   for (int i = 0; i < count; ++i) {
     for (int attempt = 0;; ++attempt) {
       const std::uint64_t gs = evalGameSeed(seed, i * 1000 + attempt);

@@ -42,8 +42,9 @@ std::string timeLine(const TimeStats& t) {
 
 std::string setting(const EvalOptions& o, int jobs_used) {
   std::ostringstream s;
-  s << "noise x" << o.noise << (o.noise > 0 ? "" : " (none)") << ", seed " << o.seed << ", ruleset "
-    << o.ruleset << ", clock " << o.clock << " s, " << jobs_used << " jobs";
+  s << "game " << o.game << ", noise x" << o.noise << (o.noise > 0 ? "" : " (none)") << ", seed "
+    << o.seed << ", ruleset " << o.ruleset << ", clock " << o.clock << " s, " << jobs_used
+    << " jobs";
   return s.str();
 }
 
@@ -80,7 +81,8 @@ json proportionJson(const agent::Proportion& p) {
 json optionsJson(const EvalOptions& o) {
   return {{"games", o.games},       {"noise", o.noise},        {"seed", o.seed},
           {"player", o.player},     {"params", o.params_file}, {"threads", o.threads},
-          {"opponent", o.opponent}, {"ruleset", o.ruleset},    {"clock_s", o.clock}};
+          {"opponent", o.opponent}, {"ruleset", o.ruleset},    {"clock_s", o.clock},
+          {"game", o.game}};
 }
 
 }  // namespace ghostball::cli::report

@@ -19,6 +19,7 @@
 #include "physics/simulator.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
+#include "rules/names.h"
 
 namespace ghostball::cli {
 namespace {
@@ -144,6 +145,17 @@ const char* turnLossName(TurnLoss l) {
   return "?";
 }
 
+const char* turnLossName(TurnLoss l, rules::GameType game) {
+  if (game == rules::GameType::kNineBall && l == TurnLoss::kEightBall) return "lost the game";
+  return turnLossName(l);
+}
+
+rules::GameType evalGameType(const EvalOptions& o) {
+  const std::optional<rules::GameType> g = rules::gameTypeFromName(o.game);
+  if (!g) throw std::invalid_argument("unknown game '" + o.game + "' (known: eight, nine)");
+  return *g;
+}
+
 std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_t seed,
                                            const EvalOptions& o) {
   // The conceder and the baselines take no options; the planners read o.params_file / threads.
@@ -158,6 +170,7 @@ std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_
 
 agent::LocalGameOptions localOptions(const EvalOptions& o) {
   agent::LocalGameOptions lo;
+  lo.game = evalGameType(o);
   lo.ruleset = o.ruleset == "bca" ? rules::Ruleset::kBca : rules::Ruleset::kFastFiz;
   lo.noise = o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
   lo.clock_seconds = o.clock;
@@ -250,8 +263,8 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       const LossCause cause = lossCause(r, lo.ruleset);
       ++s.loss_causes[static_cast<int>(cause)];
       const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
-                               turnLossName(classify(r, lo.retry)) + "; " + lossCauseName(cause) +
-                               ")";
+                               turnLossName(classify(r, lo.retry), lo.game) + "; " +
+                               lossCauseName(cause) + ")";
       if (visit_previous[r.shooter]) {
         s.lost_positions.push_back(
             {"before lost " + what, rules::formatGameState(*visit_previous[r.shooter])});

@@ -218,6 +218,9 @@ int main(int argc, char** argv) {
   selfplay->add_option("--noise", self_o.noise, "FastFiz Gaussian noise factor (0: none)")
       ->capture_default_str();
   selfplay->add_option("--seed", self_o.seed, "Seed")->capture_default_str();
+  selfplay->add_option("--game", self_o.game, "eight | nine")
+      ->check(CLI::IsMember({"eight", "nine"}))
+      ->capture_default_str();
   selfplay->add_flag("-v,--verbose", self_o.verbose, "A line per game");
   selfplay->add_flag("--p1-breaks", self_o.p1_breaks_all,
                      "p1 breaks every game (off-break win tests against the conceder)");
@@ -265,6 +268,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   plan->add_option("--seed", plan_o.seed, "Seed of the planner's samples")->capture_default_str();
+  plan->add_option("--game", plan_o.game, "eight | nine: the game the state must be")
+      ->check(CLI::IsMember({"eight", "nine"}))
+      ->capture_default_str();
   plan->add_option("--seconds", plan_o.seconds, "Thinking budget (0: the state's clock)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();

@@ -18,6 +18,7 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
                           double noise_factor) {
   nlohmann::json j;
   j["state"] = rules::formatGameState(state);
+  j["game"] = rules::gameTypeName(state.game_type);
   j["noise"] = noise_factor;
   j["kind"] = plan.kind;
   j["decision"] = static_cast<int>(plan.shot.decision);
@@ -61,6 +62,11 @@ int runPlan(const PlanOptions& o, std::istream& in, std::ostream& out) {
   }
   const rules::GameState state = loadGameState(text);
   if (rules::isTerminal(state)) throw std::runtime_error("the game state is terminal: no move");
+  if (rules::gameTypeName(state.game_type) != o.game) {
+    throw std::runtime_error("the game state is a game of " +
+                             std::string(rules::gameTypeName(state.game_type)) +
+                             ", not of --game " + o.game);
+  }
   agent::planner::PlannerParams params;
   if (!o.params_file.empty()) params = agent::planner::loadParams(o.params_file);
   agent::planner::JPoolPlanner planner(params, o.threads, o.seed);

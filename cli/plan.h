@@ -21,15 +21,16 @@ struct PlanOptions {
   std::string params_file;  // planner parameters; "" = defaults
   int threads = 1;
   std::uint64_t seed = 1;
-  double seconds = 0.0;      // thinking budget; 0: from the state's clock (params when unlimited)
-  bool dump_params = false;  // print the parameters in force (defaults or --params) instead
+  double seconds = 0.0;        // thinking budget; 0: from the state's clock (params when unlimited)
+  bool dump_params = false;    // print the parameters in force (defaults or --params) instead
+  std::string game = "eight";  // rules::gameTypeName; the state must be a game of this type
 };
 
-// The JSON answer. Fields: state (input, re-encoded), noise, kind, decision, params
-// {a, b, theta, phi, v}, cue {x, y} or null, ball, pocket, estimate {success, foul, value,
-// samples, variants, candidates, naive_failed, repaired, total_samples, deadline_hit, seconds},
-// expected {result, state} — the rules' answer to the shot without noise (re-spotting with
-// physics::Rng(expected_rng_seed)).
+// The JSON answer. Fields: state (input, re-encoded), game ("eight", "nine"), noise, kind,
+// decision, params {a, b, theta, phi, v}, cue {x, y} or null, ball, pocket, estimate {success,
+// foul, value, samples, variants, candidates, naive_failed, repaired, total_samples, deadline_hit,
+// seconds}, expected {result, state} — the rules' answer to the shot without noise (re-spotting
+// with physics::Rng(expected_rng_seed)).
 nlohmann::json planToJson(const rules::GameState& state, const agent::planner::Plan& plan,
                           double noise_factor);
 inline constexpr std::uint64_t kExpectedRngSeed = 1;

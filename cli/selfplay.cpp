@@ -10,6 +10,7 @@
 #include "agent/planner/jpool_player.h"
 #include "agent/player.h"
 #include "rules/game_codec.h"
+#include "rules/names.h"
 
 namespace ghostball::cli {
 namespace {
@@ -95,6 +96,7 @@ int runSelfplay(const SelfplayOptions& o) {
   auto b = std::make_unique<TimedPlayer>(std::move(pb));
   a->trace = b->trace = o.verbose;
   agent::LocalGameOptions lo;
+  lo.game = *rules::gameTypeFromName(o.game);
   lo.noise = o.noise > 0.0 ? physics::Noise::fastfiz(o.noise) : physics::Noise::none();
   const auto t0 = std::chrono::steady_clock::now();
   agent::LocalMatchResult m;
@@ -145,8 +147,9 @@ int runSelfplay(const SelfplayOptions& o) {
                       : 0.0);
     }
   }
-  std::printf("draws %d; %s win rate %.1f%%; noise factor %g; %.1f s\n", m.draws, o.p1.c_str(),
-              m.games ? 100.0 * m.wins[0] / m.games : 0.0, o.noise, secs);
+  std::printf("draws %d; %s win rate %.1f%%; game %s; noise factor %g; %.1f s\n", m.draws,
+              o.p1.c_str(), m.games ? 100.0 * m.wins[0] / m.games : 0.0, o.game.c_str(), o.noise,
+              secs);
   return 0;
 }
 

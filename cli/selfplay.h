@@ -16,6 +16,7 @@ struct SelfplayOptions {
   bool verbose = false;
   std::string params_file;     // planner parameters (jpool); "" = defaults
   int threads = 1;             // planning threads per player
+  std::string game = "eight";  // rules::gameTypeName
   bool p1_breaks_all = false;  // p1 breaks every game (off-break tests against the conceder)
 };
 

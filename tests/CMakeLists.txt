@@ -35,6 +35,7 @@ add_executable(ghostball_tests
   names_seeds_test.cpp
   retry_policy_test.cpp
   match_engine_test.cpp
+  nine_ball_play_test.cpp
 )
 target_include_directories(ghostball_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostball_tests PRIVATE ghostball_tools ghostball_physics Catch2::Catch2

@@ -86,7 +86,7 @@ std::vector<rules::GameShot> thesisBreaks() {
 
 BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noise,
                           std::uint64_t set_seed, int samples, physics::Simulator& sim,
-                          rules::Ruleset ruleset) {
+                          rules::Ruleset ruleset, rules::GameType game) {
   BreakMeasure m;
   rules::ExecuteOptions eo;
   eo.ruleset = ruleset;
@@ -94,15 +94,34 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
     const std::uint64_t s = breakSampleSeed(set_seed, k);
     physics::Rng rng(s);
     physics::Rng noise_rng(physics::splitmix64(s));
-    rules::GameState state = rules::rackedState(rules::GameType::kEightBall, rng);
+    rules::GameState state = rules::rackedState(game, rng);
     rules::GameShot executed = shot;
     noise.apply(executed.params, noise_rng);
     const rules::ShotReport r = rules::executeShot(state, executed, sim, rng, eo);
     ++m.success.trials;
     ++m.with_shot.trials;
+    ++m.pocketed.trials;
+    if (r.simulated()) {
+      for (int i = 0; i < r.summary.num_pocketed; ++i) {
+        if (r.summary.pocketed[static_cast<std::size_t>(i)].ball != physics::kCueBall) {
+          ++m.pocketed.hits;
+          break;
+        }
+      }
+    }
     if (r.error != rules::RulesError::kNone || r.result != rules::ShotResult::kOk) continue;
     if (!r.physics_executed || r.verdict.foul || !r.verdict.legal_pocket) continue;
-    if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) continue;
+    if (game == rules::GameType::kNineBall) {
+      if (r.verdict.game_over) {  // the 9 on the break: the breaker has won
+        if (r.verdict.shooter_wins) ++m.success.hits, ++m.with_shot.hits;
+        continue;
+      }
+      if (state.turn_type != rules::TurnType::kNineBallFirstShot || !state.cur_player_started) {
+        continue;
+      }
+    } else if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) {
+      continue;
+    }
     ++m.success.hits;
     const physics::Ball* cue = state.table.find(physics::kCueBall);
     if (cue != nullptr && !ghostShots(state.table, cue->pos, legalTargets(state)).empty()) {
@@ -118,7 +137,7 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   physics::Rng rng(physics::splitmix64(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
-    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset));
+    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game));
   };
   const int n = std::max(2, o.particles);
   std::vector<Particle> swarm(static_cast<std::size_t>(n));
@@ -180,8 +199,8 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   const int finalists = std::clamp(o.finalists, 1, n);
   for (int i = 0; i < finalists; ++i) {
     const Particle& p = swarm[static_cast<std::size_t>(i)];
-    const BreakMeasure m =
-        measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt, o.selection, sim, o.ruleset);
+    const BreakMeasure m = measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt,
+                                        o.selection, sim, o.ruleset, o.game);
     res.simulations += o.selection;
     if (objective(m) > best_selection) {
       best_selection = objective(m);
@@ -190,11 +209,11 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
     }
   }
   const std::uint64_t vseed = o.seed ^ kValidationSalt;
-  res.validation = measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset);
+  res.validation = measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset, o.game);
   res.fastfiz_default =
-      measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim, o.ruleset);
+      measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim, o.ruleset, o.game);
   for (const rules::GameShot& t : thesisBreaks()) {
-    res.thesis.push_back(measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset));
+    res.thesis.push_back(measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset, o.game));
   }
   res.simulations += static_cast<long long>(o.validation) * 7;
   return res;

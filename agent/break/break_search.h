@@ -24,17 +24,21 @@ namespace ghostball::agent {
 struct BreakMeasure {
   Proportion success;    // successful breaks
   Proportion with_shot;  // successful breaks leaving a straight-in shot
+  Proportion pocketed;   // breaks that dropped an object ball (a foul or not)
 };
 
 // Seed of sample k of a sample set: sets with different `set_seed` share no rack or noise draw.
 std::uint64_t breakSampleSeed(std::uint64_t set_seed, int k);
 
-// Plays `shot` (cue_x, cue_y: the placement behind the head string) on `samples` racks, each
-// with its own noise draw, and counts the outcomes. A placement the referee refuses or a shot
-// made impossible by the noise counts as a failure.
+// Plays `shot` (cue_x, cue_y: the placement behind the head string) on `samples` racks of
+// `game`, each with its own noise draw, and counts the outcomes. A placement the referee refuses
+// or a shot made impossible by the noise counts as a failure. 9-ball (spec §10.5): success is an
+// object ball down without a foul (the breaker then shoots TT_NINEBALL_FIRST_SHOT), or the 9
+// down legally, which wins; "with shot" asks for a straight-in shot on the lowest ball.
 BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noise,
                           std::uint64_t set_seed, int samples, physics::Simulator& sim,
-                          rules::Ruleset ruleset = rules::Ruleset::kFastFiz);
+                          rules::Ruleset ruleset = rules::Ruleset::kFastFiz,
+                          rules::GameType game = rules::GameType::kEightBall);
 
 // A break from the seven variables: a, b in mm, θ, φ in degrees, V0 in m/s, x, y in m.
 rules::GameShot breakShot(double a, double b, double theta, double phi, double v, double x,
@@ -55,6 +59,7 @@ struct BreakSearchOptions {
   int selection = 400;    // samples of the selection set
   int validation = 2000;  // samples of the fresh validation set the result is reported on
   rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
+  rules::GameType game = rules::GameType::kEightBall;  // the rack broken (spec §9)
 };
 
 struct BreakSearchResult {

@@ -55,6 +55,86 @@ std::optional<rules::GameState> afterDecision(const rules::GameState& state, rul
   return s;
 }
 
+// A push-out's worth (9-ball, spec §10.5): after it the opponent chooses who shoots the position
+// it leaves, so a rational opponent leaves the pusher the smaller of the shooter's chance p and
+// 1 − p. p is the rating's position term A (the easiest direct shot on the lowest ball from the
+// cue ball's rest, as a chance under φ noise). A scratch is a foul: ball in hand for the opponent,
+// worth 0. The push is sampled under the game's noise like any shot.
+struct PushOut {
+  rules::GameShot shot;
+  double value = -1.0;  // mean of min(p, 1 − p) over the samples; −1: none found
+  int samples = 0;
+};
+
+constexpr double kPushStepDeg = 10.0;               // φ all round
+constexpr double kPushSpeeds[] = {0.8, 1.6};        // m/s: a roll to a new spot, softly or further
+constexpr int kPushSamples = 6;                     // noise draws per push
+constexpr std::uint64_t kPushSalt = 0x50555348ull;  // "PUSH"
+
+PushOut searchPushOut(const rules::GameState& state, const physics::Noise& noise,
+                      const Evaluator& evaluator, WorkerPool& pool, std::vector<Scratch>& scratch,
+                      std::uint64_t seed, Time deadline) {
+  const physics::Ball* cue = state.table.find(physics::kCueBall);
+  PushOut best;
+  if (cue == nullptr || !physics::isInPlay(cue->state)) return best;
+  const PlannerParams& P = evaluator.params();
+  std::vector<rules::GameShot> pushes;
+  for (double phi = 0.0; phi < 360.0; phi += kPushStepDeg) {
+    for (const double v : kPushSpeeds) {
+      const auto legal = legalParams(state.table, {0.0, 0.0, 0.0, phi, v}, P.theta_deg);
+      if (!legal) continue;
+      rules::GameShot s;
+      s.params = *legal;
+      s.ball = physics::kUnknownBall;
+      s.pocket = physics::Pocket::kUnknown;
+      s.decision = rules::Decision::kNineBallPushOut;
+      pushes.push_back(s);
+    }
+  }
+  std::vector<double> worth(pushes.size() * kPushSamples, -1.0);
+  pool.run(static_cast<int>(worth.size()), [&](int t, int worker) {
+    if (expired(deadline)) return;
+    const std::size_t i = static_cast<std::size_t>(t) / kPushSamples;
+    const int k = t % kPushSamples;
+    Scratch& sc = scratch[static_cast<std::size_t>(worker)];
+    sc.rng.seed(taskSeed(seed, kPushSalt + i, static_cast<std::uint64_t>(k)));
+    const physics::ShotParams noisy = noise.applied(pushes[i].params, sc.rng);
+    physics::TableState post = state.table;
+    const physics::ShotOutcome out = sc.sim.simulate(post, noisy);
+    if (!out.ok()) return;  // refused: the server asks again; not a push worth choosing
+    const rules::Verdict v = rules::judgeShot(state, pushes[i], out.summary, post);
+    double value = 0.0;
+    if (!v.foul && !v.game_over) {
+      rules::GameState after = state;
+      if (rules::applyVerdict(after, v, post, nullptr) == rules::RulesError::kNone) {
+        const physics::Ball* c = after.table.find(physics::kCueBall);
+        if (c != nullptr && physics::isInPlay(c->state)) {
+          const double chance = evaluator.position(after.table, c->pos, targetMask(after), sc);
+          value = std::min(chance, 1.0 - chance);
+        }
+      }
+    }
+    worth[static_cast<std::size_t>(t)] = value;
+  });
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    double sum = 0.0;
+    int n = 0;
+    for (int k = 0; k < kPushSamples; ++k) {
+      const double w = worth[i * kPushSamples + static_cast<std::size_t>(k)];
+      if (w < 0.0) continue;
+      sum += w;
+      ++n;
+    }
+    if (n == 0) continue;
+    if (sum / n > best.value) {
+      best.value = sum / n;
+      best.shot = pushes[i];
+      best.samples = n;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 JPoolPlanner::JPoolPlanner(PlannerParams params, int threads, std::uint64_t seed)
@@ -75,6 +155,13 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
     p = planDecision(state, noise, clock, seed);
   } else if (state.turn_type == rules::TurnType::kBreak) {
     p = planBreak(state, noise, shotDeadline(clock, 7, params_), seed);
+  } else if (state.game_type == rules::GameType::kNineBall) {
+    // 9-ball: the shooter runs every ball left, not a group.
+    const int own = std::popcount(objectBallMask(state.table));
+    const Time deadline = shotDeadline(clock, own, params_);
+    p = state.turn_type == rules::TurnType::kNineBallFirstShot
+            ? planFirstShot(state, noise, clock, deadline, seed)
+            : planShot(state, noise, deadline, seed);
   } else {
     const int own = std::popcount(targetMask(state));
     p = planShot(state, noise, shotDeadline(clock, own, params_), seed);
@@ -125,15 +212,43 @@ Plan JPoolPlanner::planDecision(const rules::GameState& state, const physics::No
   const std::optional<rules::GameState> on =
       afterDecision(state, rules::Decision::kKeepShooting, scratch_[0]);
   if (!on || !rules::isShotRequired(*on)) return p;
-  const int own = std::popcount(targetMask(*on));
+  const bool nine = state.game_type == rules::GameType::kNineBall;
+  const int own = std::popcount(nine ? objectBallMask(on->table) : targetMask(*on));
   const Plan shot = planShot(*on, noise, shotDeadline(clock, own, params_), seed);
   p.success = shot.success;
   p.value = shot.value;
   p.samples = shot.samples;
   p.total_samples = shot.total_samples;
-  if (shot.kind == "pot" && shot.success >= params_.keep_shooting_min) {
+  // 9-ball push-out answer: handing it back gives the opponent this very position, so the shot
+  // is judged from both sides: play it when it keeps the turn at least as often as it fails.
+  const double keep_min = nine ? params_.push_out_keep_min : params_.keep_shooting_min;
+  if (shot.kind == "pot" && shot.success >= keep_min) {
     p.shot = decisionShot(rules::Decision::kKeepShooting);
   }
+  return p;
+}
+
+Plan JPoolPlanner::planFirstShot(const rules::GameState& state, const physics::Noise& noise,
+                                 const Clock& clock, Time deadline, std::uint64_t seed) {
+  // The first shot after the break may be a push-out (spec §10.5). Play the best shot when it is
+  // likely to keep the turn; otherwise push when the position the push leaves is worth more to us
+  // than the shot: min(p, 1 − p) (searchPushOut) against the pot's estimated success (a safety
+  // counts as none: the push hands over no ball in hand and no free shot on a hook).
+  Plan play = planShot(state, noise, deadline, seed);
+  const double play_worth = play.kind == "pot" ? play.success : 0.0;
+  if (play_worth >= params_.push_out_play_min) return play;
+  const int own = std::popcount(objectBallMask(state.table));
+  const Evaluator evaluator(params_, state);
+  const PushOut push = searchPushOut(state, noise, evaluator, pool_, scratch_, seed,
+                                     shotDeadline(clock, own, params_));
+  if (push.value <= play_worth) return play;
+  Plan p;
+  p.kind = "push-out";
+  p.shot = push.shot;
+  p.value = push.value;
+  p.samples = push.samples;
+  p.candidates = play.candidates;
+  p.total_samples = play.total_samples + push.samples;
   return p;
 }
 
@@ -183,6 +298,9 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const std::uint32_t targets = targetMask(state);
   const bool placing = rules::isPositionRequired(state);
   const bool game_is_eight = state.game_type == rules::GameType::kEightBall;
+  // 9-ball (spec §10.5): the lowest ball is struck first, and then any ball may drop (the 9 by a
+  // combination, carom or kiss wins). 8-ball: the shooter's legal balls only.
+  const std::uint32_t pocketable = game_is_eight ? targets : objectBallMask(state.table);
 
   // The states to shoot from: the table as it is, or one per ball-in-hand spot.
   std::vector<rules::GameState> placed;
@@ -219,7 +337,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   shots::ShotOptions so;
   so.depth = P.max_object_balls;
   so.direct = !P.allow_rails;
-  so.pocketable = targets;
+  so.pocketable = pocketable;
   so.first_hit = targets;
   so.min_margin_deg = P.min_margin_deg;
   int total_candidates = 0;
@@ -269,7 +387,9 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     // every ball-in-hand spot.
     position::ShapeZones zones;
     position::ShapeZoneOptions zo;
-    zo.pocketable = targets | eight;
+    // 9-ball: position is for the ball after the one pocketed, the next lowest (the zones of the
+    // shot's own balls are excluded per candidate below).
+    zo.pocketable = game_is_eight ? targets | eight : nextLowestMask(placed.front().table);
     zones.compute(placed.front().table, zo);
     struct PositionTask {
       int placement, candidate;
@@ -335,7 +455,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     in.placed = &placed.front();
     in.evaluator = &evaluator;
     in.sigma_phi_deg = noise.sigma.phi;
-    for (Variant& v : sweepPots(in, targets, P.sweep_variants, scratch_[0])) {
+    for (Variant& v : sweepPots(in, pocketable, P.sweep_variants, scratch_[0])) {
       variants.push_back(std::move(v));
     }
   }

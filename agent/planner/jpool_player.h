@@ -21,7 +21,7 @@ namespace ghostball::agent::planner {
 // The planner's answer and its own estimate of it.
 struct Plan {
   rules::GameShot shot;
-  std::string kind;           // "pot", "safety", "break", "decision", "fallback", "concede"
+  std::string kind;  // "pot", "safety", "push-out", "break", "decision", "fallback", "concede"
   bool place_cue = false;     // cue_x, cue_y are a placement
   double value = 0.0;         // mean sample value (rating.h units)
   double success = 0.0;       // estimated chance the shooter keeps the turn (or wins)
@@ -54,6 +54,9 @@ class JPoolPlanner {
                 std::chrono::steady_clock::time_point deadline, std::uint64_t seed);
   Plan planBreak(const rules::GameState& state, const physics::Noise& noise,
                  std::chrono::steady_clock::time_point deadline, std::uint64_t seed);
+  // 9-ball TT_NINEBALL_FIRST_SHOT: the best shot, or a push-out when that rates better.
+  Plan planFirstShot(const rules::GameState& state, const physics::Noise& noise, const Clock& clock,
+                     std::chrono::steady_clock::time_point deadline, std::uint64_t seed);
   Plan planDecision(const rules::GameState& state, const physics::Noise& noise, const Clock& clock,
                     std::uint64_t seed);
   Plan fallback(const rules::GameState& state);

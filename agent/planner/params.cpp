@@ -19,6 +19,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("lambda_e", p.lambda_e);
   f("lambda_f", p.lambda_f);
   f("lambda_eight", p.lambda_eight);
+  f("lambda_hook", p.lambda_hook);
+  f("lambda_hook_two_fouls", p.lambda_hook_two_fouls);
   f("value_keep_turn", p.value_keep_turn);
   f("value_win", p.value_win);
   f("value_loss", p.value_loss);
@@ -45,6 +47,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("sweep_variants", p.sweep_variants);
   f("placements", p.placements);
   f("keep_shooting_min", p.keep_shooting_min);
+  f("push_out_play_min", p.push_out_play_min);
+  f("push_out_keep_min", p.push_out_keep_min);
   f("unlimited_shot_seconds", p.unlimited_shot_seconds);
   f("reserve_seconds", p.reserve_seconds);
   f("shots_per_ball", p.shots_per_ball);

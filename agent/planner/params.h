@@ -26,6 +26,11 @@ struct PlannerParams {
   // 8 is every run-out's last ball; a depth-1 rating that ignores it pots the group and is left
   // with the 8 buried in the break's cluster (all 16 no-noise off-break losses of c6c3b1a).
   double lambda_eight = 15.0;
+  // H (ours, 9-ball): when the turn passes, the opponent left with no direct path to any part of
+  // the lowest ball (a hook: it must kick or foul, spec §10.5); the second weight when the
+  // opponent is on two consecutive fouls, where a foul loses it the game.
+  double lambda_hook = 4.0;
+  double lambda_hook_two_fouls = 12.0;
   // What a sample's outcome is worth before the terms (ours: the thesis rates a failing sample
   // 0; these put a turn kept well above a turn lost, and a foul below it).
   double value_keep_turn = 30.0;
@@ -66,6 +71,13 @@ struct PlannerParams {
   int placements = 6;               // ball-in-hand spots whose shots enter the selection
   double keep_shooting_min = 0.55;  // decision turns: keep shooting when the best shot's estimated
                                     // success reaches this, else re-rack
+  // 9-ball push-out (spec §10.5). On TT_NINEBALL_FIRST_SHOT the shot is played when the best pot
+  // is estimated to keep the turn at least this often; otherwise pushes are searched and one is
+  // played when the position it leaves is worth more than the pot (see jpool_player.cpp).
+  double push_out_play_min = 0.6;
+  // Answering a push-out: keep shooting when the best shot's estimated success reaches this
+  // (the same position is the opponent's if handed back: 0.5 is the even split).
+  double push_out_keep_min = 0.5;
 
   // --- Time (item 4) ---
   double unlimited_shot_seconds = 2.0;  // budget per shot when the game clock is unlimited

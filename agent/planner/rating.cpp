@@ -1,6 +1,7 @@
 #include "agent/planner/rating.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +50,51 @@ std::uint32_t targetMask(rules::GameType game, const physics::TableState& table,
   }
   if (mask == 0 && !open_table && eight) mask = shots::ballBit(physics::kEightBall);
   return mask;
+}
+
+std::uint32_t objectBallMask(const physics::TableState& table) {
+  std::uint32_t mask = 0;
+  for (const Ball& b : table) {
+    if (b.id != physics::kCueBall && physics::isInPlay(b.state)) mask |= shots::ballBit(b.id);
+  }
+  return mask;
+}
+
+std::uint32_t nextLowestMask(const physics::TableState& table) {
+  const std::uint32_t all = objectBallMask(table);
+  const std::uint32_t lowest = all & (~all + 1u);
+  const std::uint32_t rest = all & ~lowest;
+  return lowest | (rest & (~rest + 1u));
+}
+
+bool hooked(const physics::TableState& table, Vec2 cue, BallId ball) {
+  const Ball* target = table.find(ball);
+  if (target == nullptr || !physics::isInPlay(target->state)) return false;
+  const Vec2 d = target->pos - cue;
+  const double dist = norm(d);
+  if (dist < 2.0 * kBallRadius + 1e-9) return false;  // touching: it can be hit
+  const Vec2 u = d / dist;
+  const Vec2 n{-u.y, u.x};
+  // Contacts from a thin hit on one side to the other: the cue ball's centre at contact lies
+  // 2R from the target's, offset `f`·2R across the line of centres.
+  for (const double f : {0.0, 0.35, -0.35, 0.7, -0.7, 0.92, -0.92}) {
+    const double across = 2.0 * kBallRadius * f;
+    const double along = std::sqrt(4.0 * kBallRadius * kBallRadius - across * across);
+    const Vec2 contact = target->pos + n * across - u * along;
+    const Vec2 path = contact - cue;
+    const double len2 = normSquared(path);
+    bool clear = true;
+    for (const Ball& o : table) {
+      if (o.id == ball || o.id == physics::kCueBall || !physics::isInPlay(o.state)) continue;
+      const double t = len2 > 0.0 ? std::clamp(dot(o.pos - cue, path) / len2, 0.0, 1.0) : 0.0;
+      if (normSquared(o.pos - (cue + path * t)) < 4.0 * kBallRadius * kBallRadius) {
+        clear = false;
+        break;
+      }
+    }
+    if (clear) return false;
+  }
+  return true;
 }
 
 std::uint32_t targetMask(const rules::GameState& s) {
@@ -169,6 +215,11 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   if (v.switch_sides) {
     const double opp_position = cue_in_play ? position(post, out.cue_rest, opp, scratch) : 1.0;
     out.value = p.value_lost_turn + p.lambda_b * (1.0 - opp_position) + p.lambda_e * term_e;
+    if (game_ == rules::GameType::kNineBall && cue_in_play && own != 0 &&
+        hooked(post, out.cue_rest, static_cast<BallId>(std::countr_zero(own)))) {
+      // Term H: a hook; the opponent (now on placed.fouls_opp fouls) must escape it legally.
+      out.value += placed.fouls_opp >= 2 ? p.lambda_hook_two_fouls : p.lambda_hook;
+    }
     return out;
   }
   out.kept = true;

@@ -56,6 +56,15 @@ std::uint32_t targetMask(rules::GameType game, const physics::TableState& table,
                          bool solids);
 std::uint32_t targetMask(const rules::GameState& state);
 
+// Bit k set: object ball k is in play (9-ball: any of them may drop on a legal shot).
+std::uint32_t objectBallMask(const physics::TableState& table);
+// The lowest and the second-lowest object balls in play, as bits (9-ball: the ball on and the
+// one to play position for); 0 where there is none.
+std::uint32_t nextLowestMask(const physics::TableState& table);
+// A hook: no straight path of the cue ball at `cue` reaches any part of `ball` (the path's
+// centre line sampled across the ball's width, every other ball in play an obstacle).
+bool hooked(const physics::TableState& table, physics::Vec2 cue, physics::BallId ball);
+
 class Evaluator {
  public:
   // `before`: the state the decision is made on (its ball difficulties feed term F).
