@@ -379,3 +379,27 @@ TEST_CASE("ghostball plan --game: the state must be of that game", "[agent][nine
   const nlohmann::json j = nlohmann::json::parse(out.str());
   CHECK(j["game"] == "nine");
 }
+
+TEST_CASE("the stored 9-ball breaks re-measured on a fresh seed lie within their confidence "
+          "intervals",
+          "[eval][break][nine]") {
+  physics::Simulator sim;
+  for (double scale : {1.0, 0.5, 0.0}) {
+    const agent::StoredBreak& b = agent::storedBreak(rules::GameType::kNineBall, scale);
+    INFO("noise x" << scale << ": " << b.provenance);
+    CHECK(b.noise_scale == scale);
+    CHECK(std::string(b.provenance).find("--game nine") != std::string::npos);
+    const physics::Noise noise =
+        scale > 0 ? physics::Noise::fastfiz(scale) : physics::Noise::none();
+    const agent::BreakMeasure m = agent::measureBreak(b.shot, noise, 0xF2E5A1ull, 400, sim,
+                                                      rules::Ruleset::kFastFiz,
+                                                      rules::GameType::kNineBall);
+    // The stored figures (2000 samples) must lie in the fresh measurement's 95% intervals.
+    CHECK(b.success >= m.success.low());
+    CHECK(b.success <= m.success.high());
+    CHECK(b.pocketed >= m.pocketed.low());
+    CHECK(b.pocketed <= m.pocketed.high());
+    // Far better than FastFiz's default break on the 9-ball diamond.
+    CHECK(b.success > b.fastfiz_default_success + 0.3);
+  }
+}

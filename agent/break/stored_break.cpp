@@ -6,17 +6,6 @@ namespace ghostball::agent {
 
 namespace {
 
-// FastFiz's default break (spec, AIBase): the 9-ball break, which the search has not covered.
-StoredBreak defaultBreak() {
-  StoredBreak b;
-  b.shot.params = physics::ShotParams{0.0, 0.0, 5.0, 270.0, 6.0};
-  b.shot.cue_x = 0.5 * physics::kTableWidth;
-  b.shot.cue_y = physics::kHeadStringY;
-  b.noise_scale = 1.0;
-  b.provenance = "FastFiz default break, not measured (9-ball)";
-  return b;
-}
-
 StoredBreak found(double a, double b, double theta, double phi, double v, double x, double y,
                   double noise_scale, int successes, int samples, double low, double high,
                   double default_success, const char* provenance) {
@@ -60,14 +49,55 @@ StoredBreak searchedWithoutNoise() {
                "80 --validation 2000");
 }
 
+// The 9-ball searches (the 9-ball diamond of spec §9; success: an object ball down without a
+// foul, the breaker to play TT_NINEBALL_FIRST_SHOT, or the 9 down, which wins; spec §10.5),
+// measured like the 8-ball ones. FastFiz's default break keeps the turn on 19.1% of the same
+// samples at full noise: the 9-ball diamond rarely opens to a full hit on the 1.
+StoredBreak nineFound(double a, double b, double theta, double phi, double v, double x, double y,
+                      double noise_scale, int successes, int samples, double low, double high,
+                      double default_success, double pocketed, const char* provenance) {
+  StoredBreak s = found(a, b, theta, phi, v, x, y, noise_scale, successes, samples, low, high,
+                        default_success, provenance);
+  s.pocketed = pocketed;
+  return s;
+}
+StoredBreak nineSearchedAtFullNoise() {
+  return nineFound(-4.472353692547951, 3.9317749425239454, 7.035231836053661, 258.5741094578408,
+                   9.249200075086884, 0.8121485152315335, 1.7071611279216619, 1.0, 1837, 2000,
+                   0.9056914879040412, 0.92970394352155, 0.1915, 0.9605,
+                   "ghostball break-search --noise 1 --seed 1 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine");
+}
+
+StoredBreak nineSearchedAtHalfNoise() {
+  return nineFound(-2.7394883360237343, 4.075685876281707, 10.65121464602331, 270.6377830830936,
+                   9.338438229402097, 0.5764597548848364, 1.809068456865442, 0.5, 1710, 2000,
+                   0.8388880164142759, 0.8697508800160344, 0.2295, 0.906,
+                   "ghostball break-search --noise 0.5 --seed 1 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine");
+}
+StoredBreak nineSearchedWithoutNoise() {
+  return nineFound(-1.7868205413397964, 6.114637493028633, 16.75208343552386, 306.3744012056063,
+                   4.689767482451003, 0.7306639264467915, 2.0076289132252825, 0.0, 1998, 2000,
+                   0.9963610657309616, 0.999725721082348, 0.0715, 0.999,
+                   "ghostball break-search --noise 0 --seed 1 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine");
+}
+
 }  // namespace
 
 const StoredBreak& storedBreak(rules::GameType type, double noise_scale) {
   static const StoredBreak full = searchedAtFullNoise();
   static const StoredBreak half = searchedAtHalfNoise();
   static const StoredBreak none = searchedWithoutNoise();
-  static const StoredBreak nine = defaultBreak();
-  if (type == rules::GameType::kNineBall) return nine;
+  if (type == rules::GameType::kNineBall) {
+    static const StoredBreak nine_full = nineSearchedAtFullNoise();
+    static const StoredBreak nine_half = nineSearchedAtHalfNoise();
+    static const StoredBreak nine_none = nineSearchedWithoutNoise();
+    if (noise_scale < 0.25) return nine_none;
+    if (noise_scale < 0.75) return nine_half;
+    return nine_full;
+  }
   // The nearest of the measured noise levels.
   if (noise_scale < 0.25) return none;
   if (noise_scale < 0.75) return half;

@@ -17,12 +17,13 @@ struct StoredBreak {
   double ci_low = 0.0;          // 95% Wilson interval of `success`
   double ci_high = 0.0;
   double fastfiz_default_success = 0.0;  // FastFiz's default break on the same samples
+  double pocketed = -1.0;  // fraction of the samples with an object ball down (−1: not recorded)
 };
 
 // The stored break for a game type at the tournament's noise (×1 E_FastFiz).
 const StoredBreak& storedBreak(rules::GameType type);
 // The break searched and measured at the noise level nearest `noise_scale` (×E_FastFiz: 1, 0.5
-// or 0 = none). 9-ball: FastFiz's default break, unmeasured, at every noise.
+// or 0 = none), for the 8-ball or the 9-ball rack (spec §9).
 const StoredBreak& storedBreak(rules::GameType type, double noise_scale);
 
 }  // namespace ghostball::agent

@@ -184,6 +184,10 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
                                 ? own
                                 : targetMask(game_, post, v.open_table, !shooter_solids);
   const shots::Obstacles obstacles = shots::obstaclesOf(post);
+  // 9-ball: every ball left is the shooter's to run in turn (D, F: a cluster broken up now is a
+  // ball made easy later), and the opponent's when the turn passes (E). 8-ball: the groups.
+  const bool nine = game_ == rules::GameType::kNineBall;
+  const std::uint32_t own_balls = nine ? objectBallMask(post) : own;
   // D, E, F over the balls still on the table; C over the pocketed ones.
   double own_sum = 0.0, opp_sum = 0.0, moved = 0.0, pocketed = 0.0;
   double eight_open = 0.0;  // term G
@@ -197,7 +201,7 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
     const double d = difficulty(post, obstacles, b);
     const bool eight = game_ == rules::GameType::kEightBall && b.id == physics::kEightBall;
     if (eight) eight_open = 1.0 - d;
-    const bool target = (own & shots::ballBit(b.id)) != 0;
+    const bool target = (own_balls & shots::ballBit(b.id)) != 0;
     if (target) {
       own_sum += d;
       ++own_n;
@@ -211,7 +215,8 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
       moved += mine ? before_[b.id] - d : d - before_[b.id];
   }
   const double term_d = own_n ? 1.0 - own_sum / own_n : 1.0;
-  const double term_e = opp_n ? opp_sum / opp_n : 0.0;
+  double term_e = opp_n ? opp_sum / opp_n : 0.0;
+  if (nine) term_e = v.switch_sides && own_n ? own_sum / own_n : 0.0;
   if (v.switch_sides) {
     const double opp_position = cue_in_play ? position(post, out.cue_rest, opp, scratch) : 1.0;
     out.value = p.value_lost_turn + p.lambda_b * (1.0 - opp_position) + p.lambda_e * term_e;
