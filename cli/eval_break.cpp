@@ -35,7 +35,8 @@ nlohmann::json toJson(const rules::GameShot& s, const agent::BreakMeasure& m) {
           {"success", m.success.rate()},
           {"ci95", {m.success.low(), m.success.high()}},
           {"with_shot", m.with_shot.rate()},
-          {"pocketed", m.pocketed.rate()}};
+          {"pocketed", m.pocketed.rate()},
+          {"open_balls", m.open_balls.rate()}};
 }
 
 }  // namespace

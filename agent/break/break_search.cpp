@@ -39,6 +39,13 @@ constexpr double kMaxVelocityFraction = 0.2;  // of the box's width per iteratio
 // The objective weighs a following straight-in shot at a quarter of the break itself: the
 // thesis rated the break by its success and the resulting table (§4.4.1).
 constexpr double kShotWeight = 0.25;
+// 9-ball: one ball is on after the break and the run stands or falls with the shot on it (eval
+// offbreak --game nine at x1: 29 of the 171 runs after a kept break ended on the first shot), so
+// the shot left weighs as much as the break itself.
+constexpr double kNineBallShotWeight = 1.0;
+// Centres closer than this: a cluster (BreakMeasure::open_balls, reported, not optimised: with
+// it in the 9-ball objective the same swarm settled on a 73% break).
+constexpr double kClusterDistance = 4.0 * physics::kBallRadius;
 
 constexpr std::uint64_t kSelectionSalt = 0x53454C45ull;   // "SELE"
 constexpr std::uint64_t kValidationSalt = 0x56414C49ull;  // "VALI"
@@ -47,7 +54,10 @@ rules::GameShot toShot(const Point& p) {
   return breakShot(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
 }
 
-double objective(const BreakMeasure& m) {
+double objective(const BreakMeasure& m, rules::GameType game) {
+  if (game == rules::GameType::kNineBall) {
+    return m.success.rate() + kNineBallShotWeight * m.with_shot.rate();
+  }
   return m.success.rate() + kShotWeight * m.with_shot.rate();
 }
 
@@ -123,6 +133,16 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
       continue;
     }
     ++m.success.hits;
+    for (const physics::Ball& b : state.table) {
+      if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
+      bool alone = true;
+      for (const physics::Ball& o : state.table) {
+        if (o.id == b.id || o.id == physics::kCueBall || !physics::isInPlay(o.state)) continue;
+        alone = alone && norm(o.pos - b.pos) >= kClusterDistance;
+      }
+      ++m.open_balls.trials;
+      if (alone) ++m.open_balls.hits;
+    }
     const physics::Ball* cue = state.table.find(physics::kCueBall);
     if (cue != nullptr && !ghostShots(state.table, cue->pos, legalTargets(state)).empty()) {
       ++m.with_shot.hits;
@@ -137,7 +157,8 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   physics::Rng rng(physics::splitmix64(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
-    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game));
+    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game),
+                     o.game);
   };
   const int n = std::max(2, o.particles);
   std::vector<Particle> swarm(static_cast<std::size_t>(n));
@@ -202,8 +223,8 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
     const BreakMeasure m = measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt,
                                         o.selection, sim, o.ruleset, o.game);
     res.simulations += o.selection;
-    if (objective(m) > best_selection) {
-      best_selection = objective(m);
+    if (objective(m, o.game) > best_selection) {
+      best_selection = objective(m, o.game);
       res.best = toShot(p.best);
       res.training_score = p.best_score;
     }

@@ -25,6 +25,9 @@ struct BreakMeasure {
   Proportion success;    // successful breaks
   Proportion with_shot;  // successful breaks leaving a straight-in shot
   Proportion pocketed;   // breaks that dropped an object ball (a foul or not)
+  // Over the successful breaks, the object balls left on the table with no other object ball
+  // within 4R of them (out of the rack's cluster; 9-ball's objective, see .cpp).
+  Proportion open_balls;
 };
 
 // Seed of sample k of a sample set: sets with different `set_seed` share no rack or noise draw.

@@ -51,8 +51,9 @@ StoredBreak searchedWithoutNoise() {
 
 // The 9-ball searches (the 9-ball diamond of spec §9; success: an object ball down without a
 // foul, the breaker to play TT_NINEBALL_FIRST_SHOT, or the 9 down, which wins; spec §10.5),
-// measured like the 8-ball ones. FastFiz's default break keeps the turn on 19.1% of the same
-// samples at full noise: the 9-ball diamond rarely opens to a full hit on the 1.
+// measured like the 8-ball ones (the objective weighs the straight-in shot left on the lowest
+// ball as much as the break, break_search.cpp). FastFiz's default break keeps the turn on 19.1%
+// of the same samples at full noise.
 StoredBreak nineFound(double a, double b, double theta, double phi, double v, double x, double y,
                       double noise_scale, int successes, int samples, double low, double high,
                       double default_success, double pocketed, const char* provenance) {
@@ -62,24 +63,23 @@ StoredBreak nineFound(double a, double b, double theta, double phi, double v, do
   return s;
 }
 StoredBreak nineSearchedAtFullNoise() {
-  return nineFound(-4.472353692547951, 3.9317749425239454, 7.035231836053661, 258.5741094578408,
-                   9.249200075086884, 0.8121485152315335, 1.7071611279216619, 1.0, 1837, 2000,
-                   0.9056914879040412, 0.92970394352155, 0.1915, 0.9605,
+  return nineFound(4.714198620781308, 1.7769732949737953, 7.555019831228975, 256.9898305928216,
+                   8.242174595360382, 0.8459881424178605, 1.7053055130810382, 1.0, 1871, 2000,
+                   0.9238775789943177, 0.9454526728237109, 0.1915, 0.9625,
                    "ghostball break-search --noise 1 --seed 1 --particles 60 --iterations 80 "
                    "--samples 160 --validation 2000 --game nine");
 }
-
 StoredBreak nineSearchedAtHalfNoise() {
-  return nineFound(-2.7394883360237343, 4.075685876281707, 10.65121464602331, 270.6377830830936,
-                   9.338438229402097, 0.5764597548848364, 1.809068456865442, 0.5, 1710, 2000,
-                   0.8388880164142759, 0.8697508800160344, 0.2295, 0.906,
+  return nineFound(-1.4559922839112658, 0.2723972567170441, 4.225533712952892, 257.3881601947784,
+                   7.823464026657396, 0.8794862042870838, 1.8985481610356787, 0.5, 1939, 2000,
+                   0.9610172880930726, 0.9761826045098309, 0.2295, 0.974,
                    "ghostball break-search --noise 0.5 --seed 1 --particles 60 --iterations 80 "
                    "--samples 160 --validation 2000 --game nine");
 }
 StoredBreak nineSearchedWithoutNoise() {
-  return nineFound(-1.7868205413397964, 6.114637493028633, 16.75208343552386, 306.3744012056063,
-                   4.689767482451003, 0.7306639264467915, 2.0076289132252825, 0.0, 1998, 2000,
-                   0.9963610657309616, 0.999725721082348, 0.0715, 0.999,
+  return nineFound(-3.329053434606778, -5.763320074207185, 11.97044996900383, 314.86510075877766,
+                   9.123924521880824, 0.50101186790872, 1.9312949616071224, 0.0, 1988, 2000,
+                   0.9895415516630583, 0.9965644056230637, 0.0715, 0.994,
                    "ghostball break-search --noise 0 --seed 1 --particles 60 --iterations 80 "
                    "--samples 160 --validation 2000 --game nine");
 }

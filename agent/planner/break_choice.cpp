@@ -24,12 +24,16 @@ constexpr BreakRow kThesisBreaks[] = {
 }  // namespace
 
 void breakVariants(const rules::GameState& state, std::vector<Variant>& variants,
-                   std::vector<rules::GameState>& placed, Scratch& scratch) {
+                   std::vector<rules::GameState>& placed, Scratch& scratch, double noise_scale) {
   std::vector<rules::GameShot> shots;
+  if (state.game_type == rules::GameType::kNineBall) {
+    shots.push_back(storedBreak(state.game_type, noise_scale).shot);
+  }
   // The breaks the offline search stored for each noise level all compete: the samples, drawn
   // at this game's noise, decide between them.
-  for (double noise_scale : {1.0, 0.5, 0.0}) {
-    const rules::GameShot& stored = storedBreak(state.game_type, noise_scale).shot;
+  for (double scale : {1.0, 0.5, 0.0}) {
+    if (state.game_type == rules::GameType::kNineBall) break;
+    const rules::GameShot& stored = storedBreak(state.game_type, scale).shot;
     bool seen = false;
     for (const rules::GameShot& s : shots)
       seen =

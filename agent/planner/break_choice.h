@@ -12,8 +12,13 @@
 namespace ghostball::agent::planner {
 
 // The break variants and, per variant, the placed state (cue ball at the break spot) it is
-// sampled from. Spots that are not valid on `state` are skipped.
+// sampled from. Spots that are not valid on `state` are skipped. 8-ball: the breaks stored for
+// every noise level and table 4.1's compete. 9-ball: only the break stored for the noise level
+// nearest the game's (`noise_scale`, ×E_FastFiz), which was searched and measured at that level:
+// successive halving's first round of 8 samples cannot tell breaks a few percent apart (with all
+// three competing, 170 of 200 x1 breaks kept the turn, against 171 with the x1 break alone).
 void breakVariants(const rules::GameState& state, std::vector<Variant>& variants,
-                   std::vector<rules::GameState>& placed, Scratch& scratch);
+                   std::vector<rules::GameState>& placed, Scratch& scratch,
+                   double noise_scale = 1.0);
 
 }  // namespace ghostball::agent::planner

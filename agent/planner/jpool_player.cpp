@@ -139,6 +139,7 @@ PushOut searchPushOut(const rules::GameState& state, const physics::Noise& noise
 
 JPoolPlanner::JPoolPlanner(PlannerParams params, int threads, std::uint64_t seed)
     : params_(std::move(params)),
+      nine_params_(nineBallParams(params_)),
       seed_(seed),
       pool_(threads),
       scratch_(static_cast<std::size_t>(pool_.size())) {}
@@ -147,6 +148,7 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
                         const Clock& clock, std::uint64_t decision_index) {
   const Time t0 = std::chrono::steady_clock::now();
   const std::uint64_t seed = taskSeed(seed_, decision_index, 0x6a706f6f6cull);  // "jpool"
+  active_ = state.game_type == rules::GameType::kNineBall ? &nine_params_ : &params_;
   Plan p;
   if (rules::isTerminal(state)) {
     p.shot = concession();
@@ -154,17 +156,17 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
   } else if (rules::isDecisionAllowed(state)) {
     p = planDecision(state, noise, clock, seed);
   } else if (state.turn_type == rules::TurnType::kBreak) {
-    p = planBreak(state, noise, shotDeadline(clock, 7, params_), seed);
+    p = planBreak(state, noise, shotDeadline(clock, 7, *active_), seed);
   } else if (state.game_type == rules::GameType::kNineBall) {
     // 9-ball: the shooter runs every ball left, not a group.
     const int own = std::popcount(objectBallMask(state.table));
-    const Time deadline = shotDeadline(clock, own, params_);
+    const Time deadline = shotDeadline(clock, own, *active_);
     p = state.turn_type == rules::TurnType::kNineBallFirstShot
             ? planFirstShot(state, noise, clock, deadline, seed)
             : planShot(state, noise, deadline, seed);
   } else {
     const int own = std::popcount(targetMask(state));
-    p = planShot(state, noise, shotDeadline(clock, own, params_), seed);
+    p = planShot(state, noise, shotDeadline(clock, own, *active_), seed);
   }
   p.seconds = since(t0);
   return p;
@@ -174,7 +176,9 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
                              Time deadline, std::uint64_t seed) {
   std::vector<Variant> variants;
   std::vector<rules::GameState> placed;
-  breakVariants(state, variants, placed, scratch_[0]);
+  // The game's noise as a multiple of E_FastFiz (φ's σ stands for all five).
+  const double noise_scale = noise.sigma.phi / physics::kFastFizSigmas.phi;
+  breakVariants(state, variants, placed, scratch_[0], noise_scale);
   Plan p;
   p.kind = "break";
   p.place_cue = true;
@@ -190,7 +194,7 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
     if (auto legal = legalParams(t, p.shot.params, p.shot.params.theta)) p.shot.params = *legal;
     return p;
   }
-  const Evaluator evaluator(params_, state);
+  const Evaluator evaluator(*active_, state);
   const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
                                                   scratch_, seed, deadline);
   takeSelection(p, variants, sel);
@@ -214,14 +218,14 @@ Plan JPoolPlanner::planDecision(const rules::GameState& state, const physics::No
   if (!on || !rules::isShotRequired(*on)) return p;
   const bool nine = state.game_type == rules::GameType::kNineBall;
   const int own = std::popcount(nine ? objectBallMask(on->table) : targetMask(*on));
-  const Plan shot = planShot(*on, noise, shotDeadline(clock, own, params_), seed);
+  const Plan shot = planShot(*on, noise, shotDeadline(clock, own, *active_), seed);
   p.success = shot.success;
   p.value = shot.value;
   p.samples = shot.samples;
   p.total_samples = shot.total_samples;
   // 9-ball push-out answer: handing it back gives the opponent this very position, so the shot
   // is judged from both sides: play it when it keeps the turn at least as often as it fails.
-  const double keep_min = nine ? params_.push_out_keep_min : params_.keep_shooting_min;
+  const double keep_min = nine ? active_->push_out_keep_min : active_->keep_shooting_min;
   if (shot.kind == "pot" && shot.success >= keep_min) {
     p.shot = decisionShot(rules::Decision::kKeepShooting);
   }
@@ -236,11 +240,11 @@ Plan JPoolPlanner::planFirstShot(const rules::GameState& state, const physics::N
   // counts as none: the push hands over no ball in hand and no free shot on a hook).
   Plan play = planShot(state, noise, deadline, seed);
   const double play_worth = play.kind == "pot" ? play.success : 0.0;
-  if (play_worth >= params_.push_out_play_min) return play;
+  if (play_worth >= active_->push_out_play_min) return play;
   const int own = std::popcount(objectBallMask(state.table));
-  const Evaluator evaluator(params_, state);
+  const Evaluator evaluator(*active_, state);
   const PushOut push = searchPushOut(state, noise, evaluator, pool_, scratch_, seed,
-                                     shotDeadline(clock, own, params_));
+                                     shotDeadline(clock, own, *active_));
   if (push.value <= play_worth) return play;
   Plan p;
   p.kind = "push-out";
@@ -277,13 +281,13 @@ Plan JPoolPlanner::fallback(const rules::GameState& state) {
     const physics::Vec2 d = b.pos - cue;
     double phi = physics::radiansToDegrees(std::atan2(d.y, d.x));
     if (phi < 0.0) phi += 360.0;
-    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, params_.theta_deg)) {
+    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, active_->theta_deg)) {
       p.shot.params = *legal;
       return p;
     }
   }
   for (double phi = 0.0; phi < 360.0; phi += 15.0) {
-    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, params_.theta_deg)) {
+    if (auto legal = legalParams(table, {0.0, 0.0, 0.0, phi, 1.5}, active_->theta_deg)) {
       p.shot.params = *legal;
       return p;
     }
@@ -294,7 +298,7 @@ Plan JPoolPlanner::fallback(const rules::GameState& state) {
 
 Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise& noise,
                             Time deadline, std::uint64_t seed) {
-  const PlannerParams& P = params_;
+  const PlannerParams& P = *active_;
   const std::uint32_t targets = targetMask(state);
   const bool placing = rules::isPositionRequired(state);
   const bool game_is_eight = state.game_type == rules::GameType::kEightBall;

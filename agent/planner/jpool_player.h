@@ -62,6 +62,8 @@ class JPoolPlanner {
   Plan fallback(const rules::GameState& state);
 
   PlannerParams params_;
+  PlannerParams nine_params_;               // nineBallParams(params_)
+  const PlannerParams* active_ = &params_;  // of the game being planned (set by plan())
   std::uint64_t seed_;
   WorkerPool pool_;
   std::vector<Scratch> scratch_;  // one per worker

@@ -49,6 +49,11 @@ void forEachField(PlannerParams& p, F&& f) {
   f("keep_shooting_min", p.keep_shooting_min);
   f("push_out_play_min", p.push_out_play_min);
   f("push_out_keep_min", p.push_out_keep_min);
+  f("nine_max_candidates", p.nine_max_candidates);
+  f("nine_max_variants", p.nine_max_variants);
+  f("nine_samples_total", p.nine_samples_total);
+  f("nine_position_targets", p.nine_position_targets);
+  f("nine_speeds", p.nine_speeds);
   f("unlimited_shot_seconds", p.unlimited_shot_seconds);
   f("reserve_seconds", p.reserve_seconds);
   f("shots_per_ball", p.shots_per_ball);
@@ -110,6 +115,16 @@ void validate(const PlannerParams& p, const std::string& source) {
 }
 
 }  // namespace
+
+PlannerParams nineBallParams(const PlannerParams& p) {
+  PlannerParams n = p;
+  n.max_candidates = p.nine_max_candidates;
+  n.max_variants = p.nine_max_variants;
+  n.samples_total = p.nine_samples_total;
+  n.position_targets = p.nine_position_targets;
+  n.speeds = p.nine_speeds;
+  return n;
+}
 
 nlohmann::json paramsToJson(const PlannerParams& p) {
   nlohmann::json j = nlohmann::json::object();

@@ -79,6 +79,15 @@ struct PlannerParams {
   // (the same position is the opponent's if handed back: 0.5 is the even split).
   double push_out_keep_min = 0.5;
 
+  // --- 9-ball (issue 16): one ball on at a time leaves time for a wider search, so a 9-ball
+  // decision uses these in place of max_candidates, max_variants, samples_total,
+  // position_targets and speeds (8-ball play never reads them). ---
+  int nine_max_candidates = 20;
+  int nine_max_variants = 80;
+  int nine_samples_total = 600;
+  int nine_position_targets = 3;
+  std::vector<double> nine_speeds{1.2, 1.8, 2.6, 3.6, 5.0};
+
   // --- Time (item 4) ---
   double unlimited_shot_seconds = 2.0;  // budget per shot when the game clock is unlimited
   double reserve_seconds = 1.0;         // never planned into
@@ -86,6 +95,9 @@ struct PlannerParams {
 
   bool operator==(const PlannerParams&) const = default;
 };
+
+// The parameters a 9-ball decision plans with: `p` with its nine_* fields in force.
+PlannerParams nineBallParams(const PlannerParams& p);
 
 nlohmann::json paramsToJson(const PlannerParams& p);
 // Throws std::invalid_argument naming `source` and the offending key.
