@@ -48,6 +48,7 @@ std::string breakSearchCommand(const BreakSearchCliOptions& o) {
     << " --samples " << o.search.samples << " --validation " << o.search.validation;
   if (o.ruleset != "fastfiz") c << " --ruleset " << o.ruleset;
   if (o.game != "eight") c << " --game " << o.game;
+  if (o.search.open_weight != 0.0) c << " --open-weight " << o.search.open_weight;
   return c.str();
 }
 

@@ -136,6 +136,11 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
       ->capture_default_str();
   c.break_search->add_option("--seed", b.search.seed, "Seed")->capture_default_str();
   gameFlag(c.break_search, b.game);
+  c.break_search
+      ->add_option("--open-weight", b.search.open_weight,
+                   "Objective weight of the balls left out of a cluster after the break")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   c.break_search->add_option("--particles", b.search.particles, "Swarm size")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();

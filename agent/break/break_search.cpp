@@ -43,8 +43,7 @@ constexpr double kShotWeight = 0.25;
 // offbreak --game nine at x1: 29 of the 171 runs after a kept break ended on the first shot), so
 // the shot left weighs as much as the break itself.
 constexpr double kNineBallShotWeight = 1.0;
-// Centres closer than this: a cluster (BreakMeasure::open_balls, reported, not optimised: with
-// it in the 9-ball objective the same swarm settled on a 73% break).
+// Centres closer than this: a cluster (BreakMeasure::open_balls, BreakSearchOptions::open_weight).
 constexpr double kClusterDistance = 4.0 * physics::kBallRadius;
 
 constexpr std::uint64_t kSelectionSalt = 0x53454C45ull;   // "SELE"
@@ -54,11 +53,12 @@ rules::GameShot toShot(const Point& p) {
   return breakShot(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
 }
 
-double objective(const BreakMeasure& m, rules::GameType game) {
-  if (game == rules::GameType::kNineBall) {
-    return m.success.rate() + kNineBallShotWeight * m.with_shot.rate();
-  }
-  return m.success.rate() + kShotWeight * m.with_shot.rate();
+double objective(const BreakMeasure& m, const BreakSearchOptions& o) {
+  const double shot_weight =
+      o.game == rules::GameType::kNineBall ? kNineBallShotWeight : kShotWeight;
+  double score = m.success.rate() + shot_weight * m.with_shot.rate();
+  if (o.open_weight != 0.0) score += o.open_weight * m.success.rate() * m.open_balls.rate();
+  return score;
 }
 
 struct Particle {
@@ -158,7 +158,7 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
     return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game),
-                     o.game);
+                     o);
   };
   const int n = std::max(2, o.particles);
   std::vector<Particle> swarm(static_cast<std::size_t>(n));
@@ -223,8 +223,8 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
     const BreakMeasure m = measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt,
                                         o.selection, sim, o.ruleset, o.game);
     res.simulations += o.selection;
-    if (objective(m, o.game) > best_selection) {
-      best_selection = objective(m, o.game);
+    if (objective(m, o) > best_selection) {
+      best_selection = objective(m, o);
       res.best = toShot(p.best);
       res.training_score = p.best_score;
     }

@@ -63,6 +63,9 @@ struct BreakSearchOptions {
   int validation = 2000;  // samples of the fresh validation set the result is reported on
   rules::Ruleset ruleset = rules::Ruleset::kFastFiz;
   rules::GameType game = rules::GameType::kEightBall;  // the rack broken (spec §9)
+  // Weight of the balls' openness after a successful break (success × open_balls) in the
+  // objective; 0: not counted. 9-ball runs end at the rack's frozen back rows otherwise.
+  double open_weight = 0.0;
 };
 
 struct BreakSearchResult {

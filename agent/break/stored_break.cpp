@@ -63,11 +63,16 @@ StoredBreak nineFound(double a, double b, double theta, double phi, double v, do
   return s;
 }
 StoredBreak nineSearchedAtFullNoise() {
-  return nineFound(4.714198620781308, 1.7769732949737953, 7.555019831228975, 256.9898305928216,
-                   8.242174595360382, 0.8459881424178605, 1.7053055130810382, 1.0, 1871, 2000,
-                   0.9238775789943177, 0.9454526728237109, 0.1915, 0.9625,
-                   "ghostball break-search --noise 1 --seed 1 --particles 60 --iterations 80 "
-                   "--samples 160 --validation 2000 --game nine");
+  // Searched with the balls' openness in the objective (--open-weight 1): the best break without
+  // it (93.5% keep the turn, seed 1) leaves the rack's back rows frozen, and jpool ran out after
+  // it 90 times in 200 (eval offbreak --game nine --noise 1); after this one, 79.5% keep the turn
+  // and 92.6% of the balls left are out of any cluster. Of seeds 1-3 the best on the validation
+  // set's objective.
+  return nineFound(3.4180009723227354, 14.53970769759708, 15.41838299557675, 282.8991220689163,
+                   9.782838873061225, 0.2769995901413801, 1.8651592527929541, 1.0, 1591, 2000,
+                   0.777264735533139, 0.8126022895236404, 0.178, 0.948,
+                   "ghostball break-search --noise 1 --seed 3 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedAtHalfNoise() {
   return nineFound(-1.4559922839112658, 0.2723972567170441, 4.225533712952892, 257.3881601947784,
