@@ -75,11 +75,14 @@ StoredBreak nineSearchedAtFullNoise() {
                    "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedAtHalfNoise() {
-  return nineFound(-1.4559922839112658, 0.2723972567170441, 4.225533712952892, 257.3881601947784,
-                   7.823464026657396, 0.8794862042870838, 1.8985481610356787, 0.5, 1939, 2000,
-                   0.9610172880930726, 0.9761826045098309, 0.2295, 0.974,
+  // As at x1, with the openness in the objective: against the best break without it (97.0% keep
+  // the turn, 25.7% of the balls left open), jpool's off-break wins at x0.5 went from 118 to
+  // 155 of 200 (eval offbreak --game nine --noise 0.5).
+  return nineFound(-0.11604702456894726, 0.7827343418206312, 3.723551927328276, 258.97802361184927,
+                   8.343549650522403, 0.7870626538997846, 1.8060240280780098, 0.5, 1749, 2000,
+                   0.8592592943847576, 0.888304837201584, 0.2295, 0.934,
                    "ghostball break-search --noise 0.5 --seed 1 --particles 60 --iterations 80 "
-                   "--samples 160 --validation 2000 --game nine");
+                   "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedWithoutNoise() {
   return nineFound(-3.329053434606778, -5.763320074207185, 11.97044996900383, 314.86510075877766,
