@@ -17,6 +17,7 @@
 #include "agent/local_game.h"
 #include "agent/planner/jpool_player.h"
 #include "agent/planner/params.h"
+#include "agent/planner/rating.h"
 #include "agent/player.h"
 #include "agent/players.h"
 #include "cli/eval.h"
@@ -380,9 +381,10 @@ TEST_CASE("ghostball plan --game: the state must be of that game", "[agent][nine
   CHECK(j["game"] == "nine");
 }
 
-TEST_CASE("the stored 9-ball breaks re-measured on a fresh seed lie within their confidence "
-          "intervals",
-          "[eval][break][nine]") {
+TEST_CASE(
+    "the stored 9-ball breaks re-measured on a fresh seed lie within their confidence "
+    "intervals",
+    "[eval][break][nine]") {
   physics::Simulator sim;
   for (double scale : {1.0, 0.5, 0.0}) {
     const agent::StoredBreak& b = agent::storedBreak(rules::GameType::kNineBall, scale);
@@ -391,9 +393,8 @@ TEST_CASE("the stored 9-ball breaks re-measured on a fresh seed lie within their
     CHECK(std::string(b.provenance).find("--game nine") != std::string::npos);
     const physics::Noise noise =
         scale > 0 ? physics::Noise::fastfiz(scale) : physics::Noise::none();
-    const agent::BreakMeasure m = agent::measureBreak(b.shot, noise, 0xF2E5A1ull, 400, sim,
-                                                      rules::Ruleset::kFastFiz,
-                                                      rules::GameType::kNineBall);
+    const agent::BreakMeasure m = agent::measureBreak(
+        b.shot, noise, 0xF2E5A1ull, 400, sim, rules::Ruleset::kFastFiz, rules::GameType::kNineBall);
     // The stored figures (2000 samples) must lie in the fresh measurement's 95% intervals.
     CHECK(b.success >= m.success.low());
     CHECK(b.success <= m.success.high());
@@ -402,4 +403,30 @@ TEST_CASE("the stored 9-ball breaks re-measured on a fresh seed lie within their
     // Far better than FastFiz's default break on the 9-ball diamond.
     CHECK(b.success > b.fastfiz_default_success + 0.3);
   }
+}
+
+TEST_CASE("9-ball: a hook is seen where no straight path reaches the lowest ball",
+          "[agent][nine][planner]") {
+  // The cue ball behind a wall of three balls on its line to the 1: hooked. Without the wall,
+  // or with the wall moved aside, it is not.
+  const physics::Vec2 cue{0.9, 1.9};
+  const physics::Vec2 one{0.56, 0.9};
+  const physics::Vec2 u = (one - cue) / norm(one - cue);
+  const physics::Vec2 n{-u.y, u.x};
+  const physics::Vec2 centre = cue + u * 0.075;
+  const double gap = 2.0 * physics::kBallRadius * 1.001;
+  const rules::GameState walled = nineBallState(
+      cue,
+      {{1, one}, {2, centre - n * gap}, {3, centre}, {4, centre + n * gap}, {kNine, {0.9, 0.6}}});
+  CHECK(agent::planner::hooked(walled.table, cue, 1));
+  const rules::GameState open = nineBallState(cue, {{1, one}, {kNine, {0.9, 0.6}}});
+  CHECK_FALSE(agent::planner::hooked(open.table, cue, 1));
+  const rules::GameState aside = nineBallState(
+      cue,
+      {{1, one}, {2, centre - n * (4 * gap)}, {3, centre + n * (3 * gap)}, {kNine, {0.9, 0.6}}});
+  CHECK_FALSE(agent::planner::hooked(aside.table, cue, 1));
+  // The masks the 9-ball rating works with.
+  CHECK(agent::planner::objectBallMask(walled.table) ==
+        ((1u << 1) | (1u << 2) | (1u << 3) | (1u << 4) | (1u << 9)));
+  CHECK(agent::planner::nextLowestMask(walled.table) == ((1u << 1) | (1u << 2)));
 }
