@@ -65,13 +65,13 @@ StoredBreak nineFound(double a, double b, double theta, double phi, double v, do
 StoredBreak nineSearchedAtFullNoise() {
   // Searched with the balls' openness in the objective (--open-weight 1): the best break without
   // it (93.5% keep the turn, seed 1) leaves the rack's back rows frozen, and jpool ran out after
-  // it 90 times in 200 (eval offbreak --game nine --noise 1); after this one, 79.5% keep the turn
-  // and 92.6% of the balls left are out of any cluster. Of seeds 1-3 the best on the validation
+  // it 90 times in 200 (eval offbreak --game nine --noise 1); after this one, 83.1% keep the turn
+  // and 93.5% of the balls left are out of any cluster. Of seeds 1-5 the best on the validation
   // set's objective.
-  return nineFound(3.4180009723227354, 14.53970769759708, 15.41838299557675, 282.8991220689163,
-                   9.782838873061225, 0.2769995901413801, 1.8651592527929541, 1.0, 1591, 2000,
-                   0.777264735533139, 0.8126022895236404, 0.178, 0.948,
-                   "ghostball break-search --noise 1 --seed 3 --particles 60 --iterations 80 "
+  return nineFound(-0.8427016095771058, 1.1401866386523078, 5.631671311743153, 283.5580185099225,
+                   8.575280179881544, 0.29732510051673083, 1.701499848746437, 1.0, 1662, 2000,
+                   0.813945017419542, 0.8467858972802685, 0.1795, 0.9625,
+                   "ghostball break-search --noise 1 --seed 5 --particles 60 --iterations 80 "
                    "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedAtHalfNoise() {
