@@ -75,13 +75,13 @@ StoredBreak nineSearchedAtFullNoise() {
                    "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedAtHalfNoise() {
-  // As at x1, with the openness in the objective: against the best break without it (97.0% keep
-  // the turn, 25.7% of the balls left open), jpool's off-break wins at x0.5 went from 118 to
-  // 155 of 200 (eval offbreak --game nine --noise 0.5).
-  return nineFound(-0.11604702456894726, 0.7827343418206312, 3.723551927328276, 258.97802361184927,
-                   8.343549650522403, 0.7870626538997846, 1.8060240280780098, 0.5, 1749, 2000,
-                   0.8592592943847576, 0.888304837201584, 0.2295, 0.934,
-                   "ghostball break-search --noise 0.5 --seed 1 --particles 60 --iterations 80 "
+  // As at x1, with the openness in the objective (seed 3, the best of seeds 1-3 on the validation
+  // objective): the best break without it (97.0% keep the turn, 25.7% of the balls left open)
+  // gave jpool 118 off-break wins of 200 at x0.5, seed 1 of this search (87.5%, 94.4% open) 155.
+  return nineFound(3.422153598051452, 8.87369851216833, 23.285432237718187, 282.58364922901865,
+                   9.014476051590114, 0.26402485860146524, 1.950517284951245, 0.5, 1832, 2000,
+                   0.9030311781255178, 0.9273738385364797, 0.225, 0.973,
+                   "ghostball break-search --noise 0.5 --seed 3 --particles 60 --iterations 80 "
                    "--samples 160 --validation 2000 --game nine --open-weight 1");
 }
 StoredBreak nineSearchedWithoutNoise() {
