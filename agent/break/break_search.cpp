@@ -39,6 +39,12 @@ constexpr double kMaxVelocityFraction = 0.2;  // of the box's width per iteratio
 // The objective weighs a following straight-in shot at a quarter of the break itself: the
 // thesis rated the break by its success and the resulting table (§4.4.1).
 constexpr double kShotWeight = 0.25;
+// 9-ball: one ball is on after the break and the run stands or falls with the shot on it (eval
+// offbreak --game nine at x1: 29 of the 171 runs after a kept break ended on the first shot), so
+// the shot left weighs as much as the break itself.
+constexpr double kNineBallShotWeight = 1.0;
+// Centres closer than this: a cluster (BreakMeasure::open_balls, BreakSearchOptions::open_weight).
+constexpr double kClusterDistance = 4.0 * physics::kBallRadius;
 
 constexpr std::uint64_t kSelectionSalt = 0x53454C45ull;   // "SELE"
 constexpr std::uint64_t kValidationSalt = 0x56414C49ull;  // "VALI"
@@ -47,8 +53,12 @@ rules::GameShot toShot(const Point& p) {
   return breakShot(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
 }
 
-double objective(const BreakMeasure& m) {
-  return m.success.rate() + kShotWeight * m.with_shot.rate();
+double objective(const BreakMeasure& m, const BreakSearchOptions& o) {
+  const double shot_weight =
+      o.game == rules::GameType::kNineBall ? kNineBallShotWeight : kShotWeight;
+  double score = m.success.rate() + shot_weight * m.with_shot.rate();
+  if (o.open_weight != 0.0) score += o.open_weight * m.success.rate() * m.open_balls.rate();
+  return score;
 }
 
 struct Particle {
@@ -86,7 +96,7 @@ std::vector<rules::GameShot> thesisBreaks() {
 
 BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noise,
                           std::uint64_t set_seed, int samples, physics::Simulator& sim,
-                          rules::Ruleset ruleset) {
+                          rules::Ruleset ruleset, rules::GameType game) {
   BreakMeasure m;
   rules::ExecuteOptions eo;
   eo.ruleset = ruleset;
@@ -94,16 +104,45 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
     const std::uint64_t s = breakSampleSeed(set_seed, k);
     physics::Rng rng(s);
     physics::Rng noise_rng(physics::splitmix64(s));
-    rules::GameState state = rules::rackedState(rules::GameType::kEightBall, rng);
+    rules::GameState state = rules::rackedState(game, rng);
     rules::GameShot executed = shot;
     noise.apply(executed.params, noise_rng);
     const rules::ShotReport r = rules::executeShot(state, executed, sim, rng, eo);
     ++m.success.trials;
     ++m.with_shot.trials;
+    ++m.pocketed.trials;
+    if (r.simulated()) {
+      for (int i = 0; i < r.summary.num_pocketed; ++i) {
+        if (r.summary.pocketed[static_cast<std::size_t>(i)].ball != physics::kCueBall) {
+          ++m.pocketed.hits;
+          break;
+        }
+      }
+    }
     if (r.error != rules::RulesError::kNone || r.result != rules::ShotResult::kOk) continue;
     if (!r.physics_executed || r.verdict.foul || !r.verdict.legal_pocket) continue;
-    if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) continue;
+    if (game == rules::GameType::kNineBall) {
+      if (r.verdict.game_over) {  // the 9 on the break: the breaker has won
+        if (r.verdict.shooter_wins) ++m.success.hits, ++m.with_shot.hits;
+        continue;
+      }
+      if (state.turn_type != rules::TurnType::kNineBallFirstShot || !state.cur_player_started) {
+        continue;
+      }
+    } else if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) {
+      continue;
+    }
     ++m.success.hits;
+    for (const physics::Ball& b : state.table) {
+      if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
+      bool alone = true;
+      for (const physics::Ball& o : state.table) {
+        if (o.id == b.id || o.id == physics::kCueBall || !physics::isInPlay(o.state)) continue;
+        alone = alone && norm(o.pos - b.pos) >= kClusterDistance;
+      }
+      ++m.open_balls.trials;
+      if (alone) ++m.open_balls.hits;
+    }
     const physics::Ball* cue = state.table.find(physics::kCueBall);
     if (cue != nullptr && !ghostShots(state.table, cue->pos, legalTargets(state)).empty()) {
       ++m.with_shot.hits;
@@ -118,7 +157,8 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   physics::Rng rng(physics::splitmix64(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
-    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset));
+    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game),
+                     o);
   };
   const int n = std::max(2, o.particles);
   std::vector<Particle> swarm(static_cast<std::size_t>(n));
@@ -180,21 +220,21 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   const int finalists = std::clamp(o.finalists, 1, n);
   for (int i = 0; i < finalists; ++i) {
     const Particle& p = swarm[static_cast<std::size_t>(i)];
-    const BreakMeasure m =
-        measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt, o.selection, sim, o.ruleset);
+    const BreakMeasure m = measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt,
+                                        o.selection, sim, o.ruleset, o.game);
     res.simulations += o.selection;
-    if (objective(m) > best_selection) {
-      best_selection = objective(m);
+    if (objective(m, o) > best_selection) {
+      best_selection = objective(m, o);
       res.best = toShot(p.best);
       res.training_score = p.best_score;
     }
   }
   const std::uint64_t vseed = o.seed ^ kValidationSalt;
-  res.validation = measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset);
+  res.validation = measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset, o.game);
   res.fastfiz_default =
-      measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim, o.ruleset);
+      measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim, o.ruleset, o.game);
   for (const rules::GameShot& t : thesisBreaks()) {
-    res.thesis.push_back(measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset));
+    res.thesis.push_back(measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset, o.game));
   }
   res.simulations += static_cast<long long>(o.validation) * 7;
   return res;

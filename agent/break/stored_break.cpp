@@ -6,17 +6,6 @@ namespace ghostball::agent {
 
 namespace {
 
-// FastFiz's default break (spec, AIBase): the 9-ball break, which the search has not covered.
-StoredBreak defaultBreak() {
-  StoredBreak b;
-  b.shot.params = physics::ShotParams{0.0, 0.0, 5.0, 270.0, 6.0};
-  b.shot.cue_x = 0.5 * physics::kTableWidth;
-  b.shot.cue_y = physics::kHeadStringY;
-  b.noise_scale = 1.0;
-  b.provenance = "FastFiz default break, not measured (9-ball)";
-  return b;
-}
-
 StoredBreak found(double a, double b, double theta, double phi, double v, double x, double y,
                   double noise_scale, int successes, int samples, double low, double high,
                   double default_success, const char* provenance) {
@@ -60,14 +49,63 @@ StoredBreak searchedWithoutNoise() {
                "80 --validation 2000");
 }
 
+// The 9-ball searches (the 9-ball diamond of spec §9; success: an object ball down without a
+// foul, the breaker to play TT_NINEBALL_FIRST_SHOT, or the 9 down, which wins; spec §10.5),
+// measured like the 8-ball ones (the objective weighs the straight-in shot left on the lowest
+// ball as much as the break, break_search.cpp). FastFiz's default break keeps the turn on 19.1%
+// of the same samples at full noise.
+StoredBreak nineFound(double a, double b, double theta, double phi, double v, double x, double y,
+                      double noise_scale, int successes, int samples, double low, double high,
+                      double default_success, double pocketed, const char* provenance) {
+  StoredBreak s = found(a, b, theta, phi, v, x, y, noise_scale, successes, samples, low, high,
+                        default_success, provenance);
+  s.pocketed = pocketed;
+  return s;
+}
+StoredBreak nineSearchedAtFullNoise() {
+  // Searched with the balls' openness in the objective (--open-weight 1): the best break without
+  // it (93.5% keep the turn, seed 1) leaves the rack's back rows frozen, and jpool ran out after
+  // it 90 times in 200 (eval offbreak --game nine --noise 1); after this one, 83.1% keep the turn
+  // and 93.5% of the balls left are out of any cluster. Of seeds 1-5 the best on the validation
+  // set's objective.
+  return nineFound(-0.8427016095771058, 1.1401866386523078, 5.631671311743153, 283.5580185099225,
+                   8.575280179881544, 0.29732510051673083, 1.701499848746437, 1.0, 1662, 2000,
+                   0.813945017419542, 0.8467858972802685, 0.1795, 0.9625,
+                   "ghostball break-search --noise 1 --seed 5 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine --open-weight 1");
+}
+StoredBreak nineSearchedAtHalfNoise() {
+  // As at x1, with the openness in the objective (seed 3, the best of seeds 1-3 on the validation
+  // objective): the best break without it (97.0% keep the turn, 25.7% of the balls left open)
+  // gave jpool 118 off-break wins of 200 at x0.5, seed 1 of this search (87.5%, 94.4% open) 155.
+  return nineFound(3.422153598051452, 8.87369851216833, 23.285432237718187, 282.58364922901865,
+                   9.014476051590114, 0.26402485860146524, 1.950517284951245, 0.5, 1832, 2000,
+                   0.9030311781255178, 0.9273738385364797, 0.225, 0.973,
+                   "ghostball break-search --noise 0.5 --seed 3 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine --open-weight 1");
+}
+StoredBreak nineSearchedWithoutNoise() {
+  return nineFound(-3.329053434606778, -5.763320074207185, 11.97044996900383, 314.86510075877766,
+                   9.123924521880824, 0.50101186790872, 1.9312949616071224, 0.0, 1988, 2000,
+                   0.9895415516630583, 0.9965644056230637, 0.0715, 0.994,
+                   "ghostball break-search --noise 0 --seed 1 --particles 60 --iterations 80 "
+                   "--samples 160 --validation 2000 --game nine");
+}
+
 }  // namespace
 
 const StoredBreak& storedBreak(rules::GameType type, double noise_scale) {
   static const StoredBreak full = searchedAtFullNoise();
   static const StoredBreak half = searchedAtHalfNoise();
   static const StoredBreak none = searchedWithoutNoise();
-  static const StoredBreak nine = defaultBreak();
-  if (type == rules::GameType::kNineBall) return nine;
+  if (type == rules::GameType::kNineBall) {
+    static const StoredBreak nine_full = nineSearchedAtFullNoise();
+    static const StoredBreak nine_half = nineSearchedAtHalfNoise();
+    static const StoredBreak nine_none = nineSearchedWithoutNoise();
+    if (noise_scale < 0.25) return nine_none;
+    if (noise_scale < 0.75) return nine_half;
+    return nine_full;
+  }
   // The nearest of the measured noise levels.
   if (noise_scale < 0.25) return none;
   if (noise_scale < 0.75) return half;
