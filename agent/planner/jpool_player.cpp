@@ -42,6 +42,13 @@ void takeSelection(Plan& p, const std::vector<Variant>& variants, const Selectio
   p.variants = static_cast<int>(variants.size());
   p.total_samples = sel.total_samples;
   p.deadline_hit = sel.deadline_hit;
+  p.rated.clear();
+  p.rated.reserve(variants.size());
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    const VariantStats& s = sel.stats[k];
+    p.rated.push_back({variants[k].shot, variants[k].safety, variants[k].position, s.samples,
+                       s.samples > 0 ? s.mean : variants[k].prior, s.success, s.foul});
+  }
 }
 
 // Where a decision turn leaves the game: `d` applied to a copy of `state`.

@@ -18,6 +18,17 @@
 
 namespace ghostball::agent::planner {
 
+// One variant the selection rated: what it would play and the estimate behind it.
+struct RatedVariant {
+  rules::GameShot shot;
+  bool safety = false;
+  bool position = false;  // its V0 stops the cue ball in a crossing zone
+  int samples = 0;        // 0: the deadline left it unsampled (value is its noiseless prior)
+  double value = 0.0;     // mean sample value (rating.h units)
+  double success = 0.0;
+  double foul = 0.0;
+};
+
 // The planner's answer and its own estimate of it.
 struct Plan {
   rules::GameShot shot;
@@ -36,6 +47,9 @@ struct Plan {
   long total_samples = 0;
   bool deadline_hit = false;
   double seconds = 0.0;  // wall time of the decision
+  // Every variant of the selection that chose `shot`, in the selection's order (empty for the
+  // break, decisions and fallbacks). For tools and the Python API; the choice never reads it.
+  std::vector<RatedVariant> rated;
 };
 
 class JPoolPlanner {

@@ -24,7 +24,8 @@ def player(name, seed=1, params=None, threads=1):
 def plan(state, noise=1.0, params=None, time_budget=None, seed=1, threads=1):
     """jpool's decision for `state`: (shot, estimates). `estimates` holds its kind ('pot',
     'safety', 'break', 'decision', ...), estimated success and foul chances, samples and
-    candidates. time_budget: seconds for this one decision (default: the parameters'
+    candidates, and `rated`: every candidate variant the selection rated (shot, safety,
+    position, samples, value, success, foul), best value first. time_budget: seconds for this one decision (default: the parameters'
     unlimited_shot_seconds, 2 s); the state's clocks are not used. The same seed and threads
     give the same shot whenever the search ends on its sample budget before the time budget.
     """

@@ -2,6 +2,7 @@
 // GameState as the agents do over the network, with the GIL released while they think.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -76,6 +77,24 @@ class PyPlayer {
     d["position"] = p.position;
     d["deadline_hit"] = p.deadline_hit;
     d["seconds"] = p.seconds;
+    // The candidates the selection rated, best estimate first.
+    py::list rated;
+    std::vector<const agent::planner::RatedVariant*> order;
+    for (const auto& v : p.rated) order.push_back(&v);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto* a, const auto* b) { return a->value > b->value; });
+    for (const auto* v : order) {
+      py::dict c;
+      c["shot"] = v->shot;
+      c["safety"] = v->safety;
+      c["position"] = v->position;
+      c["samples"] = v->samples;
+      c["value"] = v->value;
+      c["success"] = v->success;
+      c["foul"] = v->foul;
+      rated.append(std::move(c));
+    }
+    d["rated"] = rated;
     return d;
   }
 

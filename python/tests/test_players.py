@@ -31,6 +31,12 @@ def test_plan_breaks_and_pots():
     again, _ = ghostball.plan(state, noise=1.0, time_budget=60, seed=5)
     assert (again.a, again.b, again.theta, again.phi, again.v, again.ball, again.pocket) == \
         (shot.a, shot.b, shot.theta, shot.phi, shot.v, shot.ball, shot.pocket)
+    # The candidates with their estimates: the chosen shot among them, best value first.
+    rated = estimates["rated"]
+    assert len(rated) == estimates["variants"] and len(rated) > 1
+    assert [r["value"] for r in rated] == sorted((r["value"] for r in rated), reverse=True)
+    assert any(r["shot"].phi == shot.phi and r["shot"].v == shot.v for r in rated)
+    assert all(0.0 <= r["success"] <= 1.0 and r["samples"] >= 0 for r in rated)
     if estimates["kind"] == "pot":
         # Without noise the planned pot drops its called ball.
         report = ghostball.execute_shot(state, shot)
