@@ -19,6 +19,7 @@ endforeach()
 
 # FastFiz's XML-RPC bodies (server-sim/xmlrpc/xmlrpc_api) through Debian's xmlrpc-c.
 add_executable(fuzz_xmlrpc fuzz_xmlrpc.cpp)
+ghostball_headers(fuzz_xmlrpc HEADERS fuzz/fuzz_common.h)
 target_link_libraries(fuzz_xmlrpc PRIVATE ghostball_xmlrpc_api ghostball_xmlrpc_c ghostball_rules
   ghostball_warnings)
 target_link_options(fuzz_xmlrpc PRIVATE -fsanitize=fuzzer)
