@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 
 namespace ghostball::physics {
 
@@ -18,10 +19,13 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
 
 // splitmix64(… splitmix64(splitmix64(base) ^ parts[0]) ^ parts[1] …): a seed for the tuple
 // (base, parts...), each part mixed in turn.
-constexpr std::uint64_t mixSeed(std::uint64_t base, std::initializer_list<std::uint64_t> parts) {
+constexpr std::uint64_t mixSeed(std::uint64_t base, std::span<const std::uint64_t> parts) {
   std::uint64_t h = splitmix64(base);
   for (const std::uint64_t p : parts) h = splitmix64(h ^ p);
   return h;
+}
+constexpr std::uint64_t mixSeed(std::uint64_t base, std::initializer_list<std::uint64_t> parts) {
+  return mixSeed(base, std::span<const std::uint64_t>(parts.begin(), parts.size()));
 }
 
 }  // namespace ghostball::physics

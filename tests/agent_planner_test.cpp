@@ -19,6 +19,7 @@
 #include "physics/preconditions.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
+#include "planner_test_support.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
@@ -66,18 +67,8 @@ rules::GameState afterBreak(std::uint64_t seed) {
   return s;
 }
 
-PlannerParams fastParams() {
-  PlannerParams p;
-  p.samples_total = 64;
-  p.max_candidates = 6;
-  return p;
-}
-
-rules::ShotReport playNoiseless(rules::GameState& s, const rules::GameShot& shot) {
-  physics::Simulator sim;
-  physics::Rng rng(1);
-  return rules::executeShot(s, shot, sim, rng);
-}
+using planner_test::fastParams;
+using planner_test::playNoiseless;
 
 }  // namespace
 

@@ -26,6 +26,7 @@
 #include "physics/preconditions.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
+#include "planner_test_support.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
@@ -67,22 +68,33 @@ rules::GameState nineBallState(physics::Vec2 cue,
 
 // The 1 and the 9 on the SW diagonal with the cue ball behind them: 1 → 9 → SW lines up, and
 // the 9 blocks the 1's own way into SW.
+// The cue ball at (0.9, 1.9) behind a wall of three balls (2, 3, 4) across its line to the 1,
+// which is far away near SW; the 9 out of the way. `n` is the wall's direction, `gap` the
+// spacing of touching balls.
+struct Wall {
+  physics::Vec2 cue{0.9, 1.9};
+  physics::Vec2 one{0.56, 0.9};
+  physics::Vec2 centre, n;
+  double gap = 2.0 * physics::kBallRadius * 1.001;
+  Wall() {
+    const physics::Vec2 u = (one - cue) / norm(one - cue);
+    n = {-u.y, u.x};
+    centre = cue + u * 0.075;
+  }
+  rules::GameState state(rules::TurnType turn = rules::TurnType::kNormal) const {
+    return nineBallState(
+        cue,
+        {{1, one}, {2, centre - n * gap}, {3, centre}, {4, centre + n * gap}, {kNine, {0.9, 0.6}}},
+        turn);
+  }
+};
+
 rules::GameState nineCombination() {
   return nineBallState({0.62, 0.62}, {{1, {0.42, 0.42}}, {kNine, {0.25, 0.25}}});
 }
 
-PlannerParams fastParams() {
-  PlannerParams p;
-  p.samples_total = 64;
-  p.max_candidates = 6;
-  return p;
-}
-
-rules::ShotReport playNoiseless(rules::GameState& s, const rules::GameShot& shot) {
-  physics::Simulator sim;
-  physics::Rng rng(1);
-  return rules::executeShot(s, shot, sim, rng);
-}
+using planner_test::fastParams;
+using planner_test::playNoiseless;
 
 // Always fouls: rolls the cue ball softly at nothing (no ball is hit first, spec §10.5), from a
 // free spot on ball in hand; breaks as greedy does.
@@ -214,16 +226,7 @@ TEST_CASE("9-ball: jpool pushes out on the first shot when it has no shot",
           "[agent][nine][planner]") {
   // The cue ball behind a wall of three balls, the 1 far away near SW: hooked, no pot worth
   // playing. A push that rolls the cue ball clear rates better than anything from here.
-  const physics::Vec2 cue{0.9, 1.9};
-  const physics::Vec2 one{0.56, 0.9};
-  const physics::Vec2 u = (one - cue) / norm(one - cue);
-  const physics::Vec2 n{-u.y, u.x};
-  const physics::Vec2 centre = cue + u * 0.075;
-  const double gap = 2.0 * physics::kBallRadius * 1.001;
-  rules::GameState s = nineBallState(
-      cue,
-      {{1, one}, {2, centre - n * gap}, {3, centre}, {4, centre + n * gap}, {kNine, {0.9, 0.6}}},
-      rules::TurnType::kNineBallFirstShot);
+  const rules::GameState s = Wall().state(rules::TurnType::kNineBallFirstShot);
   JPoolPlanner planner(fastParams(), 1, 3);
   const Plan p = planner.plan(s, physics::Noise::fastfiz(1.0), Clock::unlimited());
   CHECK(p.kind == "push-out");
@@ -246,16 +249,7 @@ TEST_CASE("9-ball: a push-out turn is answered, by jpool from the position it le
   // An easy straight-in shot on the 1: play on. The cue ball frozen behind a wall: hand it back.
   const rules::GameState easy = nineBallState({0.5, 0.5}, {{1, {0.3, 0.3}}, {kNine, {0.9, 1.6}}},
                                               rules::TurnType::kNineBallPushOut);
-  const physics::Vec2 cue{0.9, 1.9};
-  const physics::Vec2 one{0.56, 0.9};
-  const physics::Vec2 u = (one - cue) / norm(one - cue);
-  const physics::Vec2 n{-u.y, u.x};
-  const physics::Vec2 centre = cue + u * 0.075;
-  const double gap = 2.0 * physics::kBallRadius * 1.001;
-  const rules::GameState hooked = nineBallState(
-      cue,
-      {{1, one}, {2, centre - n * gap}, {3, centre}, {4, centre + n * gap}, {kNine, {0.9, 0.6}}},
-      rules::TurnType::kNineBallPushOut);
+  const rules::GameState hooked = Wall().state(rules::TurnType::kNineBallPushOut);
   JPoolPlanner planner(fastParams(), 1, 3);
   const Plan keep = planner.plan(easy, physics::Noise::fastfiz(1.0), Clock::unlimited());
   CHECK(keep.kind == "decision");
@@ -409,22 +403,16 @@ TEST_CASE("9-ball: a hook is seen where no straight path reaches the lowest ball
           "[agent][nine][planner]") {
   // The cue ball behind a wall of three balls on its line to the 1: hooked. Without the wall,
   // or with the wall moved aside, it is not.
-  const physics::Vec2 cue{0.9, 1.9};
-  const physics::Vec2 one{0.56, 0.9};
-  const physics::Vec2 u = (one - cue) / norm(one - cue);
-  const physics::Vec2 n{-u.y, u.x};
-  const physics::Vec2 centre = cue + u * 0.075;
-  const double gap = 2.0 * physics::kBallRadius * 1.001;
-  const rules::GameState walled = nineBallState(
-      cue,
-      {{1, one}, {2, centre - n * gap}, {3, centre}, {4, centre + n * gap}, {kNine, {0.9, 0.6}}});
-  CHECK(agent::planner::hooked(walled.table, cue, 1));
-  const rules::GameState open = nineBallState(cue, {{1, one}, {kNine, {0.9, 0.6}}});
-  CHECK_FALSE(agent::planner::hooked(open.table, cue, 1));
-  const rules::GameState aside = nineBallState(
-      cue,
-      {{1, one}, {2, centre - n * (4 * gap)}, {3, centre + n * (3 * gap)}, {kNine, {0.9, 0.6}}});
-  CHECK_FALSE(agent::planner::hooked(aside.table, cue, 1));
+  const Wall w;
+  const rules::GameState walled = w.state();
+  CHECK(agent::planner::hooked(walled.table, w.cue, 1));
+  const rules::GameState open = nineBallState(w.cue, {{1, w.one}, {kNine, {0.9, 0.6}}});
+  CHECK_FALSE(agent::planner::hooked(open.table, w.cue, 1));
+  const rules::GameState aside = nineBallState(w.cue, {{1, w.one},
+                                                       {2, w.centre - w.n * (4 * w.gap)},
+                                                       {3, w.centre + w.n * (3 * w.gap)},
+                                                       {kNine, {0.9, 0.6}}});
+  CHECK_FALSE(agent::planner::hooked(aside.table, w.cue, 1));
   // The masks the 9-ball rating works with.
   CHECK(agent::planner::objectBallMask(walled.table) ==
         ((1u << 1) | (1u << 2) | (1u << 3) | (1u << 4) | (1u << 9)));

@@ -18,10 +18,6 @@ import numpy as np  # noqa: E402
 
 import ghostball  # noqa: E402
 
-COLOURS = ["#f4f1e8", "#f2c200", "#1450c8", "#d2201e", "#5b2a86", "#f07d12", "#0c8a3c",
-           "#7a1c1c", "#111111"]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=7)
@@ -41,12 +37,12 @@ def main():
     fig.colorbar(heat, ax=ax, label="easiest pot's margin (degrees)")
     _, positions, _ = ghostball.trajectory(state.table, shot)
     for k, ball in enumerate(state.table.balls):
-        colour = COLOURS[0] if ball["id"] == 0 else COLOURS[(int(ball["id"]) - 1) % 8 + 1]
+        colour = ghostball.svg.ball_colour(int(ball["id"]))
         ax.plot(positions[:, k, 0], positions[:, k, 1], color=colour, lw=1.2)
         if 1 <= ball["state"] <= 4:  # stripes: white with a band of their colour as the rim
             stripe = ball["id"] >= 9
             ax.add_patch(plt.Circle((ball["x"], ball["y"]), 0.028575,
-                                    fc=COLOURS[0] if stripe else colour,
+                                    fc=ghostball.svg.ball_colour(0) if stripe else colour,
                                     ec=colour if stripe else "k", lw=2.0 if stripe else 0.4))
     ax.set(xlim=(0, 1.116), ylim=(0, 2.236), aspect="equal", xlabel="x (m)", ylabel="y (m)",
            title=f"jpool: {plan['kind']}, ball {shot.ball}, est. success {plan['success']:.2f}")

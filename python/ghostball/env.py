@@ -140,7 +140,7 @@ class PoolEnv:
         seed = int(np.random.SeedSequence().entropy % (2**63)) if seed is None else int(seed)
         self._seed, self._draws, self._shots = seed, 0, 0
         self.action_space.seed(seed)
-        self._opponent = ghostball.player(self.opponent_name, seed=seed + 1)
+        self._opponent = ghostball.player(self.opponent_name, seed=ghostball.mix_seed(seed, [1]))
         self.state = ghostball.GameState.rack(self.game, seed=seed)
         # The agent is player A (who breaks) unless agent_breaks is False.
         self._agent_is_a = bool((options or {}).get("agent_breaks", self.agent_breaks))
@@ -183,7 +183,7 @@ class PoolEnv:
         self._draws += 1
         self._shots += 1
         report = ghostball.execute_shot(self.state, shot, noise=self.noise,
-                                        seed=self._seed * 1_000_003 + self._draws)
+                                        seed=ghostball.mix_seed(self._seed, [2, self._draws]))
         self.state = report.state
         return report
 

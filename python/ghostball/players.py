@@ -6,13 +6,17 @@ import os
 from ghostball._ghostball import Player as _Player
 
 
-def _params_json(params):
-    if params is None:
-        return ""
+def _params_dict(params):
+    """A params argument (None, a dict, or a params JSON file's path) as a dict."""
     if isinstance(params, (str, os.PathLike)):
         with open(params, encoding="utf-8") as f:
-            return f.read()
-    return json.dumps(params)
+            return json.load(f)
+    return dict(params or {})
+
+
+def _params_json(params):
+    params = _params_dict(params)
+    return json.dumps(params) if params else ""
 
 
 def player(name, seed=1, params=None, threads=1):
@@ -29,10 +33,7 @@ def plan(state, noise=1.0, params=None, time_budget=None, seed=1, threads=1):
     unlimited_shot_seconds, 2 s); the state's clocks are not used. The same seed and threads
     give the same shot whenever the search ends on its sample budget before the time budget.
     """
-    if isinstance(params, (str, os.PathLike)):
-        with open(params, encoding="utf-8") as f:
-            params = json.load(f)
-    params = dict(params or {})
+    params = _params_dict(params)
     if time_budget is not None:
         if not time_budget > 0:
             raise ValueError("time_budget: seconds > 0")

@@ -10,7 +10,8 @@ _POCKETS = [(0, 0), (0, TABLE_LENGTH / 2), (0, TABLE_LENGTH), (TABLE_WIDTH, TABL
             (TABLE_WIDTH, TABLE_LENGTH / 2), (TABLE_WIDTH, 0)]
 
 
-def _colour(ball_id):
+def ball_colour(ball_id):
+    """The standard colour of a ball: 1-8 solid, 9-15 the same colours striped, the cue white."""
     return _COLOURS[0] if ball_id == 0 else _COLOURS[(ball_id - 1) % 8 + 1]
 
 
@@ -41,12 +42,12 @@ def table_svg(table, px_per_m=200.0):
             continue
         bid = int(ball["id"])
         cx, cy = px(float(ball["x"])), py(float(ball["y"]))
-        fill = "#f4f1e8" if bid >= 9 else _colour(bid)
+        fill = ball_colour(0) if bid >= 9 else ball_colour(bid)
         parts.append(f'<g class="ball" data-id="{bid}"><circle cx="{cx:.2f}" cy="{cy:.2f}" '
                      f'r="{r:.2f}" fill="{fill}" stroke="#000" stroke-width="0.5"/>')
         if bid >= 9:
             parts.append(f'<rect x="{cx - r:.2f}" y="{cy - 0.45 * r:.2f}" width="{2 * r:.2f}" '
-                         f'height="{0.9 * r:.2f}" fill="{_colour(bid)}"/>')
+                         f'height="{0.9 * r:.2f}" fill="{ball_colour(bid)}"/>')
         if bid > 0:
             parts.append(f'<text x="{cx:.2f}" y="{cy + 0.25 * r:.2f}" font-size="{0.7 * r:.1f}" '
                          f'text-anchor="middle" font-family="sans-serif">{bid}</text>')

@@ -301,6 +301,14 @@ void bindSimulate(py::module_& m) {
           "duration", [](const SimResult& r) { return r.summary.duration; },
           "s, the time of the last event");
 
+  m.def(
+      "mix_seed",
+      [](std::uint64_t base, const std::vector<std::uint64_t>& parts) {
+        return physics::mixSeed(base, parts);
+      },
+      py::arg("base"), py::arg("parts"),
+      "physics::mixSeed: the one seed mixer (SplitMix64) of the project, for (base, parts...).");
+
   m.def("simulate", &simulateOne, py::arg("table"), py::arg("shot"),
         "Simulates shot = (a, b, theta, phi, v) on `table` (not modified), no noise. Raises "
         "BadShot (with FastFiz's precondition bits) or SimulationError as FastFiz throws.");

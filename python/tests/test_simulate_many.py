@@ -96,3 +96,16 @@ def test_one_table_per_shot(physics_cases):
         ghostball.simulate_many(tables[:2], shots)
     with pytest.raises(TypeError, match="TableState"):
         ghostball.simulate_many([tables[0], "x"], shots[:2])
+
+
+def test_mix_seed_is_splitmix64_chained():
+    mask = (1 << 64) - 1
+
+    def splitmix64(x):  # SplitMix64's finaliser, written out independently
+        x = (x + 0x9E3779B97F4A7C15) & mask
+        x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & mask
+        x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & mask
+        return x ^ (x >> 31)
+
+    assert ghostball.mix_seed(7, []) == splitmix64(7)
+    assert ghostball.mix_seed(7, [1, 2]) == splitmix64(splitmix64(splitmix64(7) ^ 1) ^ 2)

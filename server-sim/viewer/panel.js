@@ -1,5 +1,7 @@
 // The viewer's side panel (game, clocks, the shot's call, parameters, result, events) and the
 // match list.
+import { isInPlay } from "./motion.js";
+
 const $ = (id) => document.getElementById(id);
 const POCKET_NAMES = ["SW", "W", "NW", "NE", "E", "SE"];
 const TURN_TYPES = ["normal", "ball in hand", "behind the line", "reserved", "break", "win",
@@ -10,8 +12,8 @@ const DECISIONS = ["none", "keep shooting", "re-rack", "re-rack, opponent shoots
 const GAME_NAMES = { eight: "8-ball", nine: "9-ball" };
 
 // 9-ball: the lowest object ball of a recorded state (the one to hit first, spec §10.5).
-const lowestOf = (state) => {
-  const ids = state.balls.filter((b) => b[0] > 0 && b[1] >= 1 && b[1] <= 4).map((b) => b[0]);
+export const lowestOf = (state) => {
+  const ids = (state?.balls ?? []).filter((b) => b[0] > 0 && isInPlay(b[1])).map((b) => b[0]);
   return ids.length ? Math.min(...ids) : null;
 };
 

@@ -4,8 +4,8 @@
 //
 // window.ghostballViewer is the hook the browser test drives: goto(k, t), drawnBalls(),
 // positionsAt(k, t), and the load timings.
-import { ballsAt, isInPlay } from "./motion.js";
-import { drawMatchList, drawPanel } from "./panel.js";
+import { ballsAt } from "./motion.js";
+import { drawMatchList, drawPanel, lowestOf } from "./panel.js";
 import { drawScene, toPx } from "./table_canvas.js";
 
 const POLL_MS = 1000; // how often a game in progress (and the match list) is fetched again
@@ -80,9 +80,7 @@ function lowestBall() {
   if (!view.game || view.game.game !== "nine") return null;
   const s = shot(view.k);
   const states = view.game.states;
-  const pre = s ? states.find((q) => q.seq === s.seq) : states[states.length - 1];
-  const ids = (pre?.balls ?? []).filter((b) => b[0] > 0 && isInPlay(b[1])).map((b) => b[0]);
-  return ids.length ? Math.min(...ids) : null;
+  return lowestOf(s ? states.find((q) => q.seq === s.seq) : states[states.length - 1]);
 }
 
 function draw() {
