@@ -178,30 +178,6 @@ bool Server::isAdminToken(const std::string& token) const {
          sodium_memcmp(token.data(), mine.data(), mine.size()) == 0;
 }
 
-std::shared_ptr<Server::LocalConnection> Server::connectLocal(
-    std::function<void(const protocol::Message&)> sink, std::string remote) {
-  auto h = std::make_shared<ConnHandler>(*this);
-  h->sink_ = std::move(sink);
-  h->remote_ = remote;
-  h->address_ = std::move(remote);
-  h->hello_ = true;
-  return std::shared_ptr<LocalConnection>(new LocalConnection(std::move(h)));
-}
-
-Server::LocalConnection::~LocalConnection() {
-  handler_->server_.dropConn(handler_.get(), handler_->agent_id_.load());
-}
-
-void Server::LocalConnection::request(const protocol::Message& m) {
-  if (handler_->server_.stopping_.load()) {
-    handler_->send(protocol::ErrorResponse{protocol::messageId(m),
-                                           Error{ErrorCode::kShuttingDown, "server stopping"}});
-    return;
-  }
-  // Through the JSON form, so a gateway's request gets exactly a socket request's checks.
-  handler_->handle(protocol::toJson(m));
-}
-
 std::size_t Server::activeGames() {
   std::lock_guard<std::mutex> lock(mu_);
   return games_.size();

@@ -130,27 +130,23 @@ class Server {
   // For tests: the number of games currently being played, and of finished matches.
   std::size_t activeGames();
 
-  // A connection without a socket, for gateways that speak another wire format (the XML-RPC
-  // API, server-sim/xmlrpc/): a request takes a protocol connection's path (strict decoding,
-  // the registration check, the same handlers) as if hello had been said, and every message the
-  // server would send on the connection goes to the sink, on any thread. It gets no notices
-  // and cannot long-poll (get_shot answers at once). Dropping the last pointer closes it.
-  class LocalConnection {
-   public:
-    ~LocalConnection();
-    LocalConnection(const LocalConnection&) = delete;
-    LocalConnection& operator=(const LocalConnection&) = delete;
-    // One request at a time per connection (the caller serialises, as a socket's strand does).
-    void request(const protocol::Message& m);
-
-   private:
-    friend class Server;
-    explicit LocalConnection(std::shared_ptr<ConnHandler> handler) : handler_(std::move(handler)) {}
-    std::shared_ptr<ConnHandler> handler_;
-  };
-  // `remote`: the caller's address, for the failed-login backoff (the XML-RPC client's).
-  std::shared_ptr<LocalConnection> connectLocal(std::function<void(const protocol::Message&)> sink,
-                                                std::string remote = "local");
+  // The agent requests as typed calls: what a JSON session's handlers run, and what a gateway
+  // that speaks another wire format calls (the XML-RPC API, server-sim/xmlrpc/). Each checks
+  // its request as the protocol's decoder does (protocol::validate), refuses with
+  // shutting_down once stop() has begun, and answers exactly once through `done` (on any
+  // thread) or its return value.
+  //
+  // A login: creates the agent (name, config) with this password, or checks the password
+  // against its stored hash, on the login guard's own pool with its backoff per `address` (the
+  // caller's IP address) and per agent. The agent's id, or bad_password / overloaded.
+  void loginAgent(const protocol::RegisterAgent& request, const std::string& address,
+                  std::function<void(protocol::Result<std::int64_t>)> done);
+  // The agent's pending state, if any, handed out as get_shot hands it out; no long poll.
+  protocol::Result<std::optional<protocol::PendingShot>> pendingShot(std::int64_t agent_id);
+  // A submission of an authenticated agent: checked under the lock, then played and recorded
+  // on the game workers.
+  void submitShot(std::int64_t agent_id, protocol::SubmitShot request,
+                  std::function<void(protocol::Result<protocol::SubmitStatus>)> done);
 
  private:
   class ConnHandler;
@@ -221,8 +217,10 @@ class Server {
   void handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req);
   void handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req);
   void handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req);
-  void finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
-                    std::int64_t agent_id, double time_spent);
+  using SubmitDone = std::function<void(protocol::Result<protocol::SubmitStatus>)>;
+  void finishSubmit(const protocol::SubmitShot& req, std::int64_t agent_id, double time_spent,
+                    const SubmitDone& done);
+  std::optional<protocol::PendingShot> pendingShotLocked(std::int64_t agent_id);
 
   ServerOptions options_;
   asio::io_context io_;

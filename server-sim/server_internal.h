@@ -25,6 +25,7 @@ using protocol::Error;
 using protocol::ErrorCode;
 using protocol::Message;
 using protocol::RequestId;
+using protocol::Result;
 
 inline constexpr const char* kServerName = "ghostball-server/0.1.0";
 
@@ -61,7 +62,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
 
   void onMessage(protocol::Session&, json j) override { handle(std::move(j)); }
 
-  // A request line's JSON, from the session or a LocalConnection.
+  // A request line's JSON.
   void handle(json j) {
     auto decoded = protocol::fromJson(j);
     if (!decoded) {
@@ -167,10 +168,7 @@ class Server::ConnHandler : public protocol::SessionHandler,
     sendUncounted(m);
   }
   void sendUncounted(const Message& m) {
-    if (auto s = session_.lock())
-      s->send(protocol::toJson(m));
-    else if (sink_)
-      sink_(m);
+    if (auto s = session_.lock()) s->send(protocol::toJson(m));
   }
   // For input that never became a request (it was not counted in).
   void rejectUncounted(const protocol::ErrorResponse& e) {
@@ -216,7 +214,6 @@ class Server::ConnHandler : public protocol::SessionHandler,
   std::shared_ptr<protocol::Session> session() const { return session_.lock(); }
 
   Server& server_;
-  std::function<void(const Message&)> sink_;  // a LocalConnection's (set before first use)
   std::weak_ptr<protocol::Session> session_;
   std::string remote_;
   std::string address_;  // remote_ without the port: the key of the per-address limits

@@ -27,19 +27,22 @@ bool Server::loginRefused(const std::string& address, const std::string& name,
   return login_ && login_->refusedFor(address, agentKey(name, config)).has_value();
 }
 
-void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
+void Server::loginAgent(const protocol::RegisterAgent& request, const std::string& address,
+                        std::function<void(Result<std::int64_t>)> done) {
+  if (stopping_.load()) return done(Error{ErrorCode::kShuttingDown, "server stopping"});
+  if (auto e = protocol::validate(request)) return done(*e);
   // Refused without hashing while the address or the agent is backing off from a failure.
-  const std::string agent_key = agentKey(req.name, req.config);
-  if (const auto wait = login_->begin(conn->address_, agent_key)) {
-    conn->reject(req.id, ErrorCode::kOverloaded,
-                 wait->count() == 0
-                     ? std::string("a login of this agent or address is being "
-                                   "checked; retry")
-                     : "too many failed logins; retry in " + std::to_string(wait->count()) + " ms");
-    return;
+  const std::string agent_key = agentKey(request.name, request.config);
+  if (const auto wait = login_->begin(address, agent_key)) {
+    return done(Error{ErrorCode::kOverloaded,
+                      wait->count() == 0 ? std::string("a login of this agent or address is "
+                                                       "being checked; retry")
+                                         : "too many failed logins; retry in " +
+                                               std::to_string(wait->count()) + " ms"});
   }
-  const RequestId rid = req.id;
-  auto check = [this, conn, agent_key, req = std::move(req)] {
+  // `done` is shared by the check and the drop path; exactly one of them runs.
+  auto answer = std::make_shared<std::function<void(Result<std::int64_t>)>>(std::move(done));
+  auto check = [this, answer, address, agent_key, req = request] {
     try {
       std::optional<AgentLogin> login;
       {
@@ -52,12 +55,11 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
         // Nobody claims an agent: one without a password (scheduled by a build before issue 15)
         // waits for the operator to give it one.
         if (!login->pwhash) {
-          login_->abandoned(conn->address_, agent_key);  // nothing was checked
-          conn->reject(req.id, ErrorCode::kBadPassword,
-                       "Bad password: agent " + std::to_string(login->id) +
-                           " has no password yet; the operator sets one with "
-                           "`ghostball-server add-agent --reset`");
-          return;
+          login_->abandoned(address, agent_key);  // nothing was checked
+          return (*answer)(
+              Error{ErrorCode::kBadPassword, "Bad password: agent " + std::to_string(login->id) +
+                                                 " has no password yet; the operator sets one with "
+                                                 "`ghostball-server add-agent --reset`"});
         }
         id = login->id;
         hash = login->pwhash;
@@ -73,34 +75,52 @@ void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::Registe
         if (created->pwhash != h) hash = created->pwhash.value_or("");
       }
       if (hash && !verifyPassword(*hash, req.password)) {
-        login_->failed(conn->address_, agent_key);
-        conn->reject(req.id, ErrorCode::kBadPassword, "Bad password");
-        return;
+        login_->failed(address, agent_key);
+        return (*answer)(Error{ErrorCode::kBadPassword, "Bad password"});
       }
-      login_->succeeded(conn->address_, agent_key);
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        const auto old = conn->agent_id_.load();
-        if (old != 0 && old != *id) agents_[old].conns.erase(conn.get());
-        conn->agent_id_ = *id;
-        if (conn->session()) agents_[*id].conns.insert(conn.get());
-      }
-      spdlog::info("agent {} '{}' registered from {}", *id, req.name, conn->remote_);
-      conn->send(protocol::RegisterAgentResult{req.id, *id});
+      login_->succeeded(address, agent_key);
+      (*answer)(*id);
     } catch (const std::exception& e) {
-      login_->abandoned(conn->address_, agent_key);
+      login_->abandoned(address, agent_key);
       spdlog::error("register_agent: {}", e.what());
-      conn->reject(req.id, ErrorCode::kInternalError, e.what());
+      (*answer)(Error{ErrorCode::kInternalError, e.what()});
     }
   };
-  const std::string address = conn->address_;
-  if (!login_->post(std::move(check), [this, conn, rid, agent_key] {
-        login_->abandoned(conn->address_, agent_key);
-        conn->reject(rid, ErrorCode::kShuttingDown, "server stopping");
+  if (!login_->post(std::move(check), [this, answer, address, agent_key] {
+        login_->abandoned(address, agent_key);
+        (*answer)(Error{ErrorCode::kShuttingDown, "server stopping"});
       })) {
     login_->abandoned(address, agent_key);
-    conn->reject(rid, ErrorCode::kOverloaded, "password checks are queued to the limit; retry");
+    (*answer)(Error{ErrorCode::kOverloaded, "password checks are queued to the limit; retry"});
   }
+}
+
+void Server::handleRegister(std::shared_ptr<ConnHandler> conn, protocol::RegisterAgent req) {
+  const RequestId rid = req.id;
+  loginAgent(req, conn->address_, [this, conn, rid, name = req.name](Result<std::int64_t> r) {
+    if (!r) return conn->reject(protocol::ErrorResponse{rid, r.error()});
+    const std::int64_t id = r.value();
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      const auto old = conn->agent_id_.load();
+      if (old != 0 && old != id) agents_[old].conns.erase(conn.get());
+      conn->agent_id_ = id;
+      if (conn->session()) agents_[id].conns.insert(conn.get());
+    }
+    spdlog::info("agent {} '{}' registered from {}", id, name, conn->remote_);
+    conn->send(protocol::RegisterAgentResult{rid, id});
+  });
+}
+
+std::optional<protocol::PendingShot> Server::pendingShotLocked(std::int64_t agent_id) {
+  if (LiveGame* g = pendingFor(agent_id)) return handOut(*g);
+  return std::nullopt;
+}
+
+Result<std::optional<protocol::PendingShot>> Server::pendingShot(std::int64_t agent_id) {
+  if (stopping_.load()) return Error{ErrorCode::kShuttingDown, "server stopping"};
+  std::lock_guard<std::mutex> lock(mu_);
+  return pendingShotLocked(agent_id);
 }
 
 void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::GetShot& req) {
@@ -110,8 +130,8 @@ void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::Ge
     return;
   }
   const auto agent = conn->agent_id_.load();
-  if (LiveGame* g = pendingFor(agent)) {
-    conn->send(protocol::GetShotResult{req.id, handOut(*g)});
+  if (auto pending = pendingShotLocked(agent)) {
+    conn->send(protocol::GetShotResult{req.id, std::move(pending)});
     return;
   }
   if (req.wait_ms <= 0 || stopping_.load()) {
@@ -141,7 +161,18 @@ void Server::handleGetShot(std::shared_ptr<ConnHandler> conn, const protocol::Ge
 }
 
 void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req) {
-  const auto agent = conn->agent_id_.load();
+  const RequestId rid = req.id;
+  submitShot(conn->agent_id_.load(), std::move(req), [conn, rid](Result<protocol::SubmitStatus> r) {
+    if (r)
+      conn->send(protocol::SubmitShotResult{rid, r.value()});
+    else
+      conn->reject(protocol::ErrorResponse{rid, r.error()});
+  });
+}
+
+void Server::submitShot(std::int64_t agent, protocol::SubmitShot req, SubmitDone done) {
+  if (stopping_.load()) return done(Error{ErrorCode::kShuttingDown, "server stopping"});
+  if (auto e = protocol::validate(req)) return done(*e);
   double time_spent = 0.0;
   {
     std::lock_guard<std::mutex> lock(mu_);
@@ -151,70 +182,53 @@ void Server::handleSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
       try {
         if (const auto players = store_->gamePlayers(req.game_id)) {
           if (players->first == agent || players->second == agent)
-            conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
-          else
-            conn->reject(req.id, ErrorCode::kNotYourGame,
-                         "game " + std::to_string(req.game_id) + " is not agent " +
-                             std::to_string(agent) + "'s");
-          return;
+            return done(Error{ErrorCode::kTerminalState, "Shot submitted for terminal state!"});
+          return done(Error{ErrorCode::kNotYourGame, "game " + std::to_string(req.game_id) +
+                                                         " is not agent " + std::to_string(agent) +
+                                                         "'s"});
         }
       } catch (const std::exception& e) {
-        conn->reject(req.id, ErrorCode::kInternalError, e.what());
-        return;
+        return done(Error{ErrorCode::kInternalError, e.what()});
       }
-      conn->reject(req.id, ErrorCode::kNoSuchShot, "No such shot!");
-      return;
+      return done(Error{ErrorCode::kNoSuchShot, "No such shot!"});
     }
     LiveGame& g = *it->second;
-    if (g.player[0] != agent && g.player[1] != agent) {
-      conn->reject(
-          req.id, ErrorCode::kNotYourGame,
-          "game " + std::to_string(g.id) + " is not agent " + std::to_string(agent) + "'s");
-      return;
-    }
-    if (req.state_id != g.state_id) {
-      conn->reject(req.id, ErrorCode::kStaleState,
-                   "state " + std::to_string(req.state_id) + " is not the pending state of game " +
-                       std::to_string(g.id));
-      return;
-    }
-    if (g.toMove() != agent) {
-      conn->reject(
-          req.id, ErrorCode::kNotYourGame,
-          "game " + std::to_string(g.id) + " is not waiting for agent " + std::to_string(agent));
-      return;
-    }
-    if (rules::isTerminal(g.state)) {
-      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
-      return;
-    }
-    if (g.in_flight) {
-      conn->reject(req.id, ErrorCode::kBusy, "a submission for this state is being played");
-      return;
-    }
+    if (g.player[0] != agent && g.player[1] != agent)
+      return done(Error{ErrorCode::kNotYourGame, "game " + std::to_string(g.id) + " is not agent " +
+                                                     std::to_string(agent) + "'s"});
+    if (req.state_id != g.state_id)
+      return done(Error{ErrorCode::kStaleState, "state " + std::to_string(req.state_id) +
+                                                    " is not the pending state of game " +
+                                                    std::to_string(g.id)});
+    if (g.toMove() != agent)
+      return done(Error{
+          ErrorCode::kNotYourGame,
+          "game " + std::to_string(g.id) + " is not waiting for agent " + std::to_string(agent)});
+    if (rules::isTerminal(g.state))
+      return done(Error{ErrorCode::kTerminalState, "Shot submitted for terminal state!"});
+    if (g.in_flight)
+      return done(Error{ErrorCode::kBusy, "a submission for this state is being played"});
     // Submitted without asking is collecting too; the clock has run since the state was ready,
     // however the agent learnt it (issue 15: it could read it elsewhere, or recompute it).
     collect(g);
     time_spent = secondsSince(g.ready_at);
     g.in_flight = true;
   }
-  asio::post(*pool_, [this, conn = std::move(conn), req = std::move(req), agent, time_spent] {
-    finishSubmit(conn, req, agent, time_spent);
+  asio::post(*pool_, [this, req = std::move(req), agent, time_spent, done = std::move(done)] {
+    finishSubmit(req, agent, time_spent, done);
   });
 }
 
-void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitShot req,
-                          std::int64_t agent_id, double time_spent) {
+void Server::finishSubmit(const protocol::SubmitShot& req, std::int64_t agent_id, double time_spent,
+                          const SubmitDone& done) {
   thread_local physics::Simulator sim;
   MatchSetup match;
   GameInPlay game;
   {
     std::lock_guard<std::mutex> lock(mu_);
     auto it = games_.find(req.game_id);
-    if (it == games_.end()) {  // cannot happen while in_flight; be safe
-      conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
-      return;
-    }
+    if (it == games_.end())  // cannot happen while in_flight; be safe
+      return done(Error{ErrorCode::kTerminalState, "Shot submitted for terminal state!"});
     match = matches_.at(it->second->match_id);
     game = *it->second;
     ++it->second->attempts;
@@ -223,10 +237,8 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
 
   std::lock_guard<std::mutex> lock(mu_);
   auto it = games_.find(req.game_id);
-  if (it == games_.end()) {
-    conn->reject(req.id, ErrorCode::kTerminalState, "Shot submitted for terminal state!");
-    return;
-  }
+  if (it == games_.end())
+    return done(Error{ErrorCode::kTerminalState, "Shot submitted for terminal state!"});
   LiveGame& g = *it->second;
   g.in_flight = false;
   // Compute and write on a copy; memory follows only a successful commit, so after a failed one
@@ -246,8 +258,7 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
   } catch (const std::exception& e) {
     --g.attempts;  // this attempt left no record: a restart would count it so too
     spdlog::error("game {}: recording a submission failed: {}", req.game_id, e.what());
-    conn->reject(req.id, ErrorCode::kInternalError, "database failure; retry later");
-    return;
+    return done(Error{ErrorCode::kInternalError, "database failure; retry later"});
   }
   const ShotRecord& r = step.record;
   spdlog::info("game {} state {} agent {}: {}{} ({:.3f} s)", g.id, g.state_id, agent_id, r.result,
@@ -263,9 +274,9 @@ void Server::finishSubmit(std::shared_ptr<ConnHandler> conn, protocol::SubmitSho
   else if (step.next_state)
     announce(g);
   if (step.error)
-    conn->reject(protocol::ErrorResponse{req.id, *step.error});
+    done(*step.error);
   else
-    conn->send(protocol::SubmitShotResult{req.id, step.status});
+    done(step.status);
 }
 
 }  // namespace ghostball::server

@@ -1,22 +1,22 @@
-// AgentBackend on the reference server: every XML-RPC call becomes the JSON protocol's request on
-// one of the server's in-process connections (Server::connectLocal), so XML-RPC agents and
-// JSON agents meet the same handlers, clocks, noise, records and error checks.
+// AgentBackend on the reference server: every XML-RPC call is one of the server's typed agent
+// calls (Server::loginAgent, pendingShot, submitShot), the same ones a JSON session's handlers
+// run, so XML-RPC agents and JSON agents meet the same checks, clocks, noise and records.
 //
-// Authentication: an agent that registered or authenticated once keeps a local connection bound
-// to its id, with a keyed BLAKE2b digest of the password it used; later calls whose password has
-// the same digest reuse it, so no call of an authenticated (id, password) runs Argon2. Any other
-// password is checked by registering (agent name, config) on a fresh connection from the
-// caller's address, i.e. through the server's login guard (its backoff per address and per
-// agent, its bounded hashing pool) against the stored Argon2 hash; a wrong password leaves the
-// cached login as it was. An unknown agent id is "Bad password" without any hashing.
+// Authentication: an agent that registered or authenticated once is remembered by its id with a
+// keyed BLAKE2b digest of the password it used; later calls whose password has the same digest
+// go straight through, so no call of an authenticated (id, password) runs Argon2. Any other
+// password is checked by logging (agent name, config) in from the caller's address, i.e.
+// through the server's login guard (its backoff per address and per agent, its bounded hashing
+// pool) against the stored Argon2 hash; a wrong password leaves the remembered login as it was.
+// An unknown agent id is "Bad password" without any hashing.
 #pragma once
 
 #include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "server-sim/server.h"
@@ -43,25 +43,20 @@ class ServerBackend : public AgentBackend {
 
  private:
   using Digest = std::array<unsigned char, 32>;
-  struct Channel;  // one local connection and the reply it waits for
-  struct Agent {
-    std::shared_ptr<Channel> channel;
-    Digest digest{};
-  };
 
-  std::shared_ptr<Channel> open(const std::string& remote);
-  protocol::Result<protocol::Message> call(Channel& c, protocol::Message request);
-  // The agent's channel for this password, authenticating when needed.
-  protocol::Result<std::shared_ptr<Channel>> channelFor(std::int64_t agent_id,
-                                                        const std::string& password,
-                                                        const std::string& remote);
+  // Logs in on the server and waits (up to call_timeout) for its answer: the agent's id.
+  protocol::Result<std::int64_t> login(const protocol::RegisterAgent& request,
+                                       const std::string& remote);
+  // Whether this (agent id, password) may act, authenticating when it is not remembered.
+  std::optional<protocol::Error> authenticate(std::int64_t agent_id, const std::string& password,
+                                              const std::string& remote);
   Digest digest(const std::string& password) const;
 
   Server& server_;
   std::chrono::milliseconds call_timeout_;
   std::array<unsigned char, 32> key_{};  // per process: digests never leave memory
   std::mutex mu_;
-  std::map<std::int64_t, Agent> agents_;
+  std::map<std::int64_t, Digest> agents_;  // authenticated logins
   // (name, config) of agent ids asked for, so a flood of wrong passwords for one id costs no
   // lookup under the server's lock; bounded (cleared when it grows past kMaxIdentities).
   std::map<std::int64_t, std::pair<std::string, std::string>> identities_;
