@@ -22,11 +22,11 @@
 #include <spdlog/spdlog.h>
 
 #include "hostile_support.h"  // tests/, on its include path
+#include "protocol/xmlrpc/xmlrpc_api.h"
 #include "server-sim/http/http_server.h"
 #include "server-sim/server.h"
 #include "server-sim/xmlrpc/api_pl_route.h"
 #include "server-sim/xmlrpc/server_backend.h"
-#include "server-sim/xmlrpc/xmlrpc_api.h"
 #include "tests/support/bot.h"
 
 using namespace ghostball;
@@ -42,7 +42,7 @@ struct Rig {
   std::filesystem::path db;
   std::optional<Server> server;
   std::optional<xmlrpc::ServerBackend> backend;
-  std::optional<xmlrpc::XmlRpcApi> api;
+  std::optional<protocol::xmlrpc::XmlRpcApi> api;
   std::optional<http::HttpServer> web;
   std::int64_t victim_id = 0;
   int next_match = 0;

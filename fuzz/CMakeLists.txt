@@ -1,5 +1,5 @@
 # libFuzzer targets for every parser (physics/table_codec, physics/noise, rules/game_codec, and
-# the XML-RPC API of server-sim/xmlrpc).
+# the XML-RPC API of protocol/xmlrpc).
 # Configure a separate build with clang:
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGHOSTBALL_FUZZ=ON \
 #     -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -17,9 +17,9 @@ foreach(t IN LISTS GHOSTBALL_FUZZ_TARGETS)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# FastFiz's XML-RPC bodies (server-sim/xmlrpc/xmlrpc_api) through Debian's xmlrpc-c.
+# FastFiz's XML-RPC bodies (protocol/xmlrpc/xmlrpc_api) through Debian's xmlrpc-c.
 add_executable(fuzz_xmlrpc fuzz_xmlrpc.cpp)
 ghostball_headers(fuzz_xmlrpc HEADERS fuzz/fuzz_common.h)
-target_link_libraries(fuzz_xmlrpc PRIVATE ghostball_xmlrpc_api ghostball_xmlrpc_c ghostball_rules
+target_link_libraries(fuzz_xmlrpc PRIVATE ghostball_xmlrpc ghostball_xmlrpc_c ghostball_rules
   ghostball_warnings)
 target_link_options(fuzz_xmlrpc PRIVATE -fsanitize=fuzzer)

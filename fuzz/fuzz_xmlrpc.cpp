@@ -1,4 +1,4 @@
-// XmlRpcApi::handle (FastFiz's api.pl, server-sim/xmlrpc/) on arbitrary bytes, over a stub
+// XmlRpcApi::handle (FastFiz's api.pl, protocol/xmlrpc/) on arbitrary bytes, over a stub
 // backend: never a crash, a hang or a sanitizer report, and every answer — fault or value — is a
 // well-formed XML-RPC response that xmlrpc-c reads back. The same bytes also go to xmlrpc-c's
 // response parser, which ghostball-agent --xmlrpc runs on what a server sends.
@@ -14,12 +14,12 @@
 
 #include "fuzz/fuzz_common.h"
 #include "physics/rng.h"
-#include "protocol/xmlrpc_guard.h"
+#include "protocol/xmlrpc/xmlrpc_api.h"
+#include "protocol/xmlrpc/xmlrpc_guard.h"
 #include "rules/game.h"
-#include "server-sim/xmlrpc/xmlrpc_api.h"
 
 using namespace ghostball;
-using namespace ghostball::server::xmlrpc;
+using namespace ghostball::protocol::xmlrpc;
 
 namespace {
 
@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::fail("handle() answered with something that is not an XML-RPC response", response);
   }
   // The body as a response, the way ghostball-agent --xmlrpc reads one: the guard first.
-  if (ghostball::protocol::xmlRpcHazard(body)) return 0;
+  if (xmlRpcHazard(body)) return 0;
   try {
     xmlrpc_c::rpcOutcome outcome;
     xmlrpc_c::xml::parseResponse(body, &outcome);

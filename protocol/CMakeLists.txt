@@ -16,7 +16,6 @@ add_library(ghostball_protocol_wire
   admin_token.cpp
   state_json.cpp
   messages.cpp
-  xmlrpc_guard.cpp
 )
 ghostball_headers(ghostball_protocol_wire)
 target_link_libraries(ghostball_protocol_wire PUBLIC ghostball_rules nlohmann_json::nlohmann_json
@@ -32,3 +31,6 @@ ghostball_headers(ghostball_protocol)
 target_link_libraries(ghostball_protocol PUBLIC ghostball_protocol_wire Boost::headers
   Threads::Threads PRIVATE ghostball_warnings)
 
+
+# FastFiz's XML-RPC wire, on the same message types.
+add_subdirectory(xmlrpc)

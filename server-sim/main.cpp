@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
       }
       // FastFiz's XML-RPC agent API at /api.pl, over the same server core as the JSON protocol.
       std::optional<xmlrpc::ServerBackend> xmlrpc_backend;
-      std::optional<xmlrpc::XmlRpcApi> xmlrpc_api;
+      std::optional<protocol::xmlrpc::XmlRpcApi> xmlrpc_api;
       std::optional<http::HttpServer> web;
       if (http_port >= 0) {
         http::HttpOptions ho;

@@ -91,7 +91,7 @@ endif()
 
 # FastFiz's XML-RPC API (issue 7): ghostball-server and ghostball-agent --xmlrpc processes on
 # loopback, the exchange recorded and checked with xmlrpc-c's parser.
-include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
+include(${GHOSTBALL_ROOT}/protocol/xmlrpc/xmlrpc_c.cmake)
 add_executable(ghostball_xmlrpc_tests main.cpp xmlrpc_test.cpp xmlrpc_client_test.cpp
   xmlrpc_fastfiz_client_test.cpp)
 target_include_directories(ghostball_xmlrpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "hostile_support.h"
+#include "protocol/xmlrpc/xmlrpc_api.h"
 #include "server-sim/http/http_server.h"
 #include "server-sim/xmlrpc/api_pl_route.h"
 #include "server-sim/xmlrpc/server_backend.h"
-#include "server-sim/xmlrpc/xmlrpc_api.h"
 
 using namespace server_test;
 using namespace hostile;
@@ -36,7 +36,7 @@ std::string i4(long v) {
 struct Web {
   server::Server server;
   std::optional<server::xmlrpc::ServerBackend> backend;
-  std::optional<server::xmlrpc::XmlRpcApi> api;
+  std::optional<protocol::xmlrpc::XmlRpcApi> api;
   std::optional<server::http::HttpServer> web;
 
   Web(server::ServerOptions o, server::http::HttpOptions ho) : server(std::move(o)) {

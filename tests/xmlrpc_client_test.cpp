@@ -61,7 +61,7 @@ struct ScriptedServer {
       if (get_shots == 1) return xmlrpc_c::rpcOutcome(xmlrpc_c::fault("database is down"));
       if (get_shots == 2) return xmlrpc_c::rpcOutcome(xmlrpc_c::value_string("surprise"));
       // Then a malformed i8, on which Debian's xmlrpc-c crashes unless the client's guard
-      // refuses the body first (protocol/xmlrpc_guard.h).
+      // refuses the body first (protocol/xmlrpc/xmlrpc_guard.h).
       if (get_shots == 3) {
         raw =
             "<?xml version=\"1.0\"?><methodResponse><params><param><value><i8>x</i8></value>"

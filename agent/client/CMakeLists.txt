@@ -5,12 +5,12 @@ ghostball_headers(ghostball_agent_client)
 target_link_libraries(ghostball_agent_client PUBLIC ghostball_agent ghostball_protocol
   PRIVATE spdlog::spdlog ghostball_warnings)
 
-# FastFiz's XML-RPC client side (--xmlrpc URL): HTTP POST over Beast, XML by xmlrpc-c.
-include(${GHOSTBALL_ROOT}/server-sim/xmlrpc/xmlrpc_c.cmake)
-add_library(ghostball_agent_xmlrpc xmlrpc_transport.cpp xmlrpc_agent.cpp)
+# FastFiz's XML-RPC client side (--xmlrpc URL): the agent's loop on the XML-RPC wire
+# (protocol/xmlrpc/: HTTP POST over Beast), XML by xmlrpc-c.
+add_library(ghostball_agent_xmlrpc xmlrpc_agent.cpp)
 ghostball_headers(ghostball_agent_xmlrpc)
 target_link_libraries(ghostball_agent_xmlrpc PUBLIC ghostball_agent_client
-  PRIVATE ghostball_xmlrpc_c spdlog::spdlog ghostball_warnings)
+  PRIVATE ghostball_xmlrpc ghostball_xmlrpc_c spdlog::spdlog ghostball_warnings)
 
 add_executable(ghostball-agent main.cpp)
 target_link_libraries(ghostball-agent PRIVATE ghostball_agent_client ghostball_agent_xmlrpc

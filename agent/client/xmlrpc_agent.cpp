@@ -11,10 +11,11 @@
 #include <xmlrpc-c/base.hpp>
 #include <xmlrpc-c/xml.hpp>
 
-#include "agent/client/xmlrpc_transport.h"
 #include "physics/noise.h"
 #include "protocol/client_connection.h"
-#include "protocol/xmlrpc_guard.h"
+#include "protocol/xmlrpc/api_pl.h"
+#include "protocol/xmlrpc/http_post.h"
+#include "protocol/xmlrpc/xmlrpc_guard.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
 
@@ -31,7 +32,7 @@ constexpr std::size_t kMaxResponseBytes = 1u << 20;  // a get_shot answer is und
 // A call's answer: a value, or why there is none (a fault is reported as kBadResponse with the
 // fault's code and string).
 Result<xmlrpc_c::value> parseAnswer(const std::string& xml) {
-  if (const auto why = protocol::xmlRpcHazard(xml))
+  if (const auto why = protocol::xmlrpc::xmlRpcHazard(xml))
     return Error{ErrorCode::kBadResponse, "not an XML-RPC response this client accepts: " + *why};
   try {
     xmlrpc_c::rpcOutcome outcome;
@@ -57,7 +58,7 @@ std::optional<xmlrpc_c::value> member(const std::map<std::string, xmlrpc_c::valu
 struct XmlRpcAgent::Impl {
   std::unique_ptr<Player> player;
   XmlRpcAgentOptions o;
-  std::optional<HttpPost> http;
+  std::optional<protocol::xmlrpc::HttpPost> http;
   const std::atomic<bool>* stop = nullptr;
   std::function<void(const AgentEvent&)> on_event;
   int agent_id = 0;
@@ -176,7 +177,7 @@ struct XmlRpcAgent::Impl {
                        : std::string("unexpected answer");
         spdlog::warn("submit_shot game {} state {}: {}", game_id, state_id, e.status);
         emit(e);
-        if (e.status == "Bad password") {
+        if (e.status == protocol::xmlrpc::kBadPassword) {
           fatal("submit_shot: Bad password");
           return false;
         }
@@ -221,7 +222,7 @@ struct XmlRpcAgent::Impl {
       }
       if (r.value().type() == xmlrpc_c::value::TYPE_STRING) {
         const std::string msg = xmlrpc_c::value_string(r.value());
-        if (msg == "Bad password") {
+        if (msg == protocol::xmlrpc::kBadPassword) {
           fatal("get_shot: Bad password");
           return 3;
         }
@@ -283,7 +284,7 @@ int XmlRpcAgent::run(const std::atomic<bool>& stop,
   Impl& m = *impl_;
   m.stop = &stop;
   m.on_event = on_event;
-  auto url = parseHttpUrl(m.o.url);
+  auto url = protocol::xmlrpc::parseHttpUrl(m.o.url);
   if (!url) {
     m.fatal(url.error().message);
     return 3;

@@ -13,7 +13,8 @@
 //
 // XML-RPC faults, transport errors and answers of the wrong type (e.g. "No such shot!" where a
 // boolean was expected) are logged and the loop goes on, after a pause; "Bad password" stops the
-// agent (exit status 3). XML is built and parsed by xmlrpc-c; HTTP is xmlrpc_transport.h's.
+// agent (exit status 3). XML is built and parsed by xmlrpc-c; HTTP is
+// protocol/xmlrpc/http_post.h's.
 //
 // The thinking budget is the state's own clock (state_info's timeLeft, as of the hand-out) minus
 // clock_margin, capped by max_think; the player is trusted to keep it (FastFiz had a 1000 s

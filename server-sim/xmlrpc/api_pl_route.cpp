@@ -2,7 +2,7 @@
 
 namespace ghostball::server::xmlrpc {
 
-http::Handler apiPlHandler(const XmlRpcApi& api) {
+http::Handler apiPlHandler(const protocol::xmlrpc::XmlRpcApi& api) {
   return [&api](const http::Request& req) {
     http::Response r;
     if (req.method != "POST") {

@@ -3,14 +3,14 @@
 // methods get 405; bodies over the listener's cap get its 413.
 #pragma once
 
+#include "protocol/xmlrpc/xmlrpc_api.h"
 #include "server-sim/http/http_server.h"
-#include "server-sim/xmlrpc/xmlrpc_api.h"
 
 namespace ghostball::server::xmlrpc {
 
 inline constexpr const char* kApiPath = "/api.pl";
 
 // The handler; `api` must outlive the listener.
-http::Handler apiPlHandler(const XmlRpcApi& api);
+http::Handler apiPlHandler(const protocol::xmlrpc::XmlRpcApi& api);
 
 }  // namespace ghostball::server::xmlrpc

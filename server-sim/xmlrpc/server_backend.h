@@ -19,12 +19,12 @@
 #include <optional>
 #include <string>
 
+#include "protocol/xmlrpc/agent_backend.h"
 #include "server-sim/server.h"
-#include "server-sim/xmlrpc/agent_backend.h"
 
 namespace ghostball::server::xmlrpc {
 
-class ServerBackend : public AgentBackend {
+class ServerBackend : public protocol::xmlrpc::AgentBackend {
  public:
   // `server` must be started and outlive this backend.
   explicit ServerBackend(Server& server,

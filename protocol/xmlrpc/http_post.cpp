@@ -1,4 +1,4 @@
-#include "agent/client/xmlrpc_transport.h"
+#include "protocol/xmlrpc/http_post.h"
 
 #include <optional>
 #include <utility>
@@ -10,7 +10,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/version.hpp>
 
-namespace ghostball::agent {
+namespace ghostball::protocol::xmlrpc {
 
 namespace asio = boost::asio;
 namespace beast = boost::beast;
@@ -159,4 +159,4 @@ protocol::Result<std::string> HttpPost::post(const std::string& content_type,
   return impl_->exchange(content_type, body, retryable);
 }
 
-}  // namespace ghostball::agent
+}  // namespace ghostball::protocol::xmlrpc

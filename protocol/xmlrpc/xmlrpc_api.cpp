@@ -1,4 +1,4 @@
-#include "server-sim/xmlrpc/xmlrpc_api.h"
+#include "protocol/xmlrpc/xmlrpc_api.h"
 
 #include <climits>
 #include <cmath>
@@ -13,10 +13,10 @@
 #include <xmlrpc-c/xml.hpp>
 
 #include "physics/noise.h"
-#include "protocol/xmlrpc_guard.h"
+#include "protocol/xmlrpc/xmlrpc_guard.h"
 #include "rules/game_codec.h"
 
-namespace ghostball::server::xmlrpc {
+namespace ghostball::protocol::xmlrpc {
 
 namespace {
 
@@ -225,7 +225,7 @@ std::string XmlRpcApi::handle(std::string_view body, const std::string& remote) 
     return faultResponse(kFaultParse, "call of " + std::to_string(body.size()) +
                                           " bytes is over the limit of " +
                                           std::to_string(kMaxBodyBytes));
-  if (const auto why = protocol::xmlRpcHazard(body))
+  if (const auto why = xmlRpcHazard(body))
     return faultResponse(kFaultParse, "not an XML-RPC call this server accepts: " + *why);
   std::string method;
   xmlrpc_c::paramList params;
@@ -253,4 +253,4 @@ std::string XmlRpcApi::handle(std::string_view body, const std::string& remote) 
   }
 }
 
-}  // namespace ghostball::server::xmlrpc
+}  // namespace ghostball::protocol::xmlrpc

@@ -12,7 +12,7 @@
 
 #include "protocol/errors.h"
 
-namespace ghostball::agent {
+namespace ghostball::protocol::xmlrpc {
 
 struct HttpUrl {
   std::string host;
@@ -38,4 +38,4 @@ class HttpPost {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ghostball::agent
+}  // namespace ghostball::protocol::xmlrpc

@@ -11,9 +11,9 @@
 #include <string>
 #include <string_view>
 
-namespace ghostball::protocol {
+namespace ghostball::protocol::xmlrpc {
 
 // Why `body` is refused, or nothing when it may be parsed.
 std::optional<std::string> xmlRpcHazard(std::string_view body);
 
-}  // namespace ghostball::protocol
+}  // namespace ghostball::protocol::xmlrpc

@@ -1,10 +1,5 @@
-// FastFiz's XML-RPC agent API (spec §14) as a pure component: an XML-RPC call body in, a
-// response body out, over an AgentBackend. No sockets: the HTTP endpoint (http_endpoint.h)
-// carries the bodies, tests and the fuzzer call handle() directly.
-//
-// Parsing and generating XML-RPC is xmlrpc-c's (Debian libxmlrpc-c++8, xmlrpc_c::xml::parseCall
-// and generateResponse on its Expat-derived parser); nothing here reads XML by hand. Only the
-// three agent methods exist — no system.* introspection, no system.multicall.
+// FastFiz's XML-RPC agent API (spec §14) as it is on the wire, for both ends: the server's
+// call-body layer (xmlrpc_api.h) answers it, ghostball-agent --xmlrpc (agent/client/) calls it.
 //
 // On the wire, as FastFiz's api.pl:
 //   register_agent(name s, config s, password s, owner s|i) → i agent id | s "Bad password"
@@ -25,12 +20,9 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <string_view>
 
-#include "server-sim/xmlrpc/agent_backend.h"
-
-namespace ghostball::server::xmlrpc {
+namespace ghostball::protocol::xmlrpc {
 
 inline constexpr std::size_t kMaxBodyBytes = 64 * 1024;  // an agent call is well under 2 KiB
 
@@ -47,20 +39,4 @@ inline constexpr std::string_view kNoSuchShot = "No such shot!";
 inline constexpr std::string_view kTerminalState = "Shot submitted for terminal state!";
 inline constexpr std::string_view kBadShotInfo = "Bad shot information received!";
 
-class XmlRpcApi {
- public:
-  explicit XmlRpcApi(AgentBackend& backend) : backend_(backend) {}
-
-  // The response body for a call body from `remote` (the caller's address). Never throws;
-  // thread-safe when the backend is.
-  std::string handle(std::string_view body, const std::string& remote = "local") const;
-
- private:
-  AgentBackend& backend_;
-};
-
-// A fault response body, for transports that must answer before handle() (e.g. an HTTP body
-// over the limit).
-std::string faultResponse(int code, const std::string& message);
-
-}  // namespace ghostball::server::xmlrpc
+}  // namespace ghostball::protocol::xmlrpc

@@ -1,6 +1,6 @@
-#include "protocol/xmlrpc_guard.h"
+#include "protocol/xmlrpc/xmlrpc_guard.h"
 
-namespace ghostball::protocol {
+namespace ghostball::protocol::xmlrpc {
 
 std::optional<std::string> xmlRpcHazard(std::string_view body) {
   if (body.find('\0') != std::string_view::npos) return "NUL byte in the body";
@@ -17,4 +17,4 @@ std::optional<std::string> xmlRpcHazard(std::string_view body) {
   return std::nullopt;
 }
 
-}  // namespace ghostball::protocol
+}  // namespace ghostball::protocol::xmlrpc

@@ -14,7 +14,7 @@
 #include "protocol/errors.h"
 #include "protocol/messages.h"
 
-namespace ghostball::server::xmlrpc {
+namespace ghostball::protocol::xmlrpc {
 
 class AgentBackend {
  public:
@@ -33,4 +33,4 @@ class AgentBackend {
       const std::string& remote) = 0;
 };
 
-}  // namespace ghostball::server::xmlrpc
+}  // namespace ghostball::protocol::xmlrpc
