@@ -1,9 +1,10 @@
-// GreedyPlayer: the best straight-in ghost-ball shot by pocket-window margin.
+// GreedyPlayer: the best straight-in ghost-ball shot by pocket-window margin, on the planner's
+// aiming geometry (agent/shots/geometry.h: pocket mouths, ghost balls, cut angles, clear paths).
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "agent/players.h"
+#include "agent/shots/geometry.h"
 #include "physics/constants.h"
 #include "physics/preconditions.h"
 #include "physics/table.h"
@@ -17,42 +18,21 @@ using physics::kBallRadius;
 using physics::Pocket;
 using physics::Vec2;
 
+using shots::cutAngle;
+using shots::ghostBallAlong;
+using shots::Obstacles;
+using shots::PocketMouth;
+
 constexpr double R = kBallRadius;
 constexpr double W = physics::kTableWidth;
 constexpr double L = physics::kTableLength;
-constexpr double D = physics::kCornerPocketInset;
-constexpr double S = physics::kSidePocketHalfWidth;
 constexpr double kMaxCutDegrees = 75.0;
 constexpr double kClearance = 2.0 * R + 1e-3;  // m, a ball closer than this to a path blocks it
 constexpr BallId kNineBallId = 9;
 constexpr double kMaxCombinationCutDegrees = 40.0;  // the lowest ball's cut onto the 9
 
-// Where a ball's centre must cross to drop (spec §1): the corner pocket line between the two
-// cushion lines, or the side pocket window on x = R / x = W − R.
-struct Window {
-  Pocket pocket;
-  Vec2 e1, e2;
-};
-constexpr std::array<Window, 6> kWindows = {{
-    {Pocket::kSW, {R, D}, {D, R}},
-    {Pocket::kW, {R, L / 2 - S}, {R, L / 2 + S}},
-    {Pocket::kNW, {R, L - D}, {D, L - R}},
-    {Pocket::kNE, {W - R, L - D}, {W - D, L - R}},
-    {Pocket::kE, {W - R, L / 2 - S}, {W - R, L / 2 + S}},
-    {Pocket::kSE, {W - R, D}, {W - D, R}},
-}};
-
-double angleBetween(Vec2 a, Vec2 b) {
-  const double c = dot(a, b) / (norm(a) * norm(b));
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
-
-double segmentDistance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = normSquared(ab);
-  double t = len2 > 0.0 ? dot(p - a, ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return norm(p - (a + ab * t));
+Vec2 middle(const PocketMouth& m) {
+  return (m.first + m.second) * 0.5;
 }
 
 bool onTable(Vec2 p, double y_min = R) {
@@ -60,12 +40,9 @@ bool onTable(Vec2 p, double y_min = R) {
   return p.x >= R + m && p.x <= W - R - m && p.y >= y_min + m && p.y <= L - R - m;
 }
 
-bool pathClear(const physics::TableState& t, Vec2 a, Vec2 b, BallId skip1, BallId skip2) {
-  for (const physics::Ball& ball : t) {
-    if (ball.id == skip1 || ball.id == skip2 || !physics::isInPlay(ball.state)) continue;
-    if (segmentDistance(ball.pos, a, b) < kClearance) return false;
-  }
-  return true;
+bool pathClear(const Obstacles& obstacles, Vec2 a, Vec2 b, BallId skip1, BallId skip2) {
+  return shots::segmentClear(a, b, obstacles, shots::ballBit(skip1) | shots::ballBit(skip2),
+                             kClearance);
 }
 
 double degrees(Vec2 v) {
@@ -149,29 +126,30 @@ std::vector<BallId> legalTargets(const rules::GameState& state) {
 std::vector<GhostShot> ghostShots(const physics::TableState& table, Vec2 cue,
                                   const std::vector<BallId>& targets) {
   std::vector<GhostShot> out;
+  const Obstacles obstacles = shots::obstaclesOf(table);
   for (BallId id : targets) {
     const physics::Ball* ball = table.find(id);
     if (ball == nullptr || !physics::isInPlay(ball->state)) continue;
     const Vec2 p = ball->pos;
-    for (const Window& w : kWindows) {
-      const Vec2 mid = (w.e1 + w.e2) * 0.5;
+    for (const PocketMouth& w : shots::pocketMouths()) {
+      const Vec2 mid = middle(w);
       const Vec2 to_pocket = mid - p;
       const double dist = norm(to_pocket);
       if (dist < 1e-9) continue;
       const Vec2 u = to_pocket / dist;
-      const Vec2 ghost = p - u * (2.0 * R);
+      const Vec2 ghost = ghostBallAlong(p, u);
       if (!onTable(ghost)) continue;
       const Vec2 aim = ghost - cue;
       const double aim_len = norm(aim);
       if (aim_len < 1e-6) continue;
-      const double cut = physics::radiansToDegrees(angleBetween(aim, u));
+      const double cut = physics::radiansToDegrees(cutAngle(aim, u));
       if (cut > kMaxCutDegrees) continue;
-      if (!pathClear(table, cue, ghost, physics::kCueBall, id)) continue;
-      if (!pathClear(table, p, mid, physics::kCueBall, id)) continue;
+      if (!pathClear(obstacles, cue, ghost, physics::kCueBall, id)) continue;
+      if (!pathClear(obstacles, p, mid, physics::kCueBall, id)) continue;
       // The window's half-angle as seen from the ball (the smaller side), scaled down by the
       // cut (a cut magnifies aiming error) and by the cue's travel to the ghost position.
       const double window =
-          std::min(angleBetween(to_pocket, w.e1 - p), angleBetween(to_pocket, w.e2 - p));
+          std::min(cutAngle(to_pocket, w.first - p), cutAngle(to_pocket, w.second - p));
       GhostShot g;
       g.ball = id;
       g.pocket = w.pocket;
@@ -197,31 +175,32 @@ std::vector<GhostShot> nineBallCombinations(const physics::TableState& table, Ve
       !physics::isInPlay(first->state) || !physics::isInPlay(nine->state)) {
     return out;
   }
-  for (const Window& w : kWindows) {
-    const Vec2 mid = (w.e1 + w.e2) * 0.5;
+  const Obstacles obstacles = shots::obstaclesOf(table);
+  for (const PocketMouth& w : shots::pocketMouths()) {
+    const Vec2 mid = middle(w);
     const Vec2 to_pocket = mid - nine->pos;
     const double dist = norm(to_pocket);
     if (dist < 1e-9) continue;
     const Vec2 u9 = to_pocket / dist;
-    const Vec2 ghost9 = nine->pos - u9 * (2.0 * R);  // where the lowest must meet the 9
+    const Vec2 ghost9 = ghostBallAlong(nine->pos, u9);  // where the lowest must meet the 9
     const Vec2 run = ghost9 - first->pos;
     const double run_len = norm(run);
     if (run_len < 1e-6 || !onTable(ghost9)) continue;
     const Vec2 u1 = run / run_len;
-    const double cut9 = physics::radiansToDegrees(angleBetween(run, u9));
+    const double cut9 = physics::radiansToDegrees(cutAngle(run, u9));
     if (cut9 > kMaxCombinationCutDegrees) continue;
-    const Vec2 ghost1 = first->pos - u1 * (2.0 * R);  // the cue ball's centre at the first contact
+    const Vec2 ghost1 = ghostBallAlong(first->pos, u1);  // the cue ball's centre at first contact
     if (!onTable(ghost1)) continue;
     const Vec2 aim = ghost1 - cue;
     const double aim_len = norm(aim);
     if (aim_len < 1e-6) continue;
-    const double cut1 = physics::radiansToDegrees(angleBetween(aim, u1));
+    const double cut1 = physics::radiansToDegrees(cutAngle(aim, u1));
     if (cut1 > kMaxCutDegrees) continue;
-    if (!pathClear(table, cue, ghost1, physics::kCueBall, lowest)) continue;
-    if (!pathClear(table, first->pos, ghost9, lowest, kNineBallId)) continue;
-    if (!pathClear(table, nine->pos, mid, physics::kCueBall, kNineBallId)) continue;
-    const double window = std::min(angleBetween(to_pocket, w.e1 - nine->pos),
-                                   angleBetween(to_pocket, w.e2 - nine->pos));
+    if (!pathClear(obstacles, cue, ghost1, physics::kCueBall, lowest)) continue;
+    if (!pathClear(obstacles, first->pos, ghost9, lowest, kNineBallId)) continue;
+    if (!pathClear(obstacles, nine->pos, mid, physics::kCueBall, kNineBallId)) continue;
+    const double window = std::min(cutAngle(to_pocket, w.first - nine->pos),
+                                   cutAngle(to_pocket, w.second - nine->pos));
     GhostShot g;
     g.ball = kNineBallId;
     g.pocket = w.pocket;
@@ -263,9 +242,8 @@ std::optional<Vec2> GreedyPlayer::placeCue(const rules::GameState& state,
   for (BallId id : targets) {
     const physics::Ball* b = state.table.find(id);
     if (b == nullptr) continue;
-    for (const Window& w : kWindows) {
-      const Vec2 mid = (w.e1 + w.e2) * 0.5;
-      const Vec2 d = mid - b->pos;
+    for (const PocketMouth& w : shots::pocketMouths()) {
+      const Vec2 d = middle(w) - b->pos;
       const double n = norm(d);
       if (n < 1e-9) continue;
       for (double back : {0.12, 0.25, 0.45}) spots.push_back(b->pos - d * ((2.0 * R + back) / n));

@@ -26,15 +26,20 @@ double segmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
   return normSquared(p - (a + ab * t));
 }
 
-bool segmentClear(Vec2 a, Vec2 b, const Obstacles& obstacles, std::uint32_t ignore) {
-  constexpr double kClear2 = 4.0 * R * R;
+}  // namespace
+
+bool segmentClear(Vec2 a, Vec2 b, const Obstacles& obstacles, std::uint32_t ignore,
+                  double clearance) {
+  const double clear2 = clearance * clearance;
   for (int i = 0; i < obstacles.count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if ((ignore & ballBit(obstacles.id[k])) != 0) continue;
-    if (segmentDistanceSquared(obstacles.pos[k], a, b) < kClear2) return false;
+    if (segmentDistanceSquared(obstacles.pos[k], a, b) < clear2) return false;
   }
   return true;
 }
+
+namespace {
 
 // Local rail frame: `along` is the coordinate along the cushion line, `height` the distance
 // from it towards the table.
@@ -290,6 +295,10 @@ std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacle
 
 Vec2 ghostBall(Vec2 object, Vec2 direction) {
   return object - direction * (2.0 * R / norm(direction));
+}
+
+Vec2 ghostBallAlong(Vec2 object, Vec2 unit_direction) {
+  return object - unit_direction * (2.0 * R);
 }
 
 double cutAngle(Vec2 approach, Vec2 object_direction) {

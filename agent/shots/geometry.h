@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "physics/ball.h"
+#include "physics/constants.h"
 #include "physics/table.h"
 #include "physics/table_state.h"
 #include "physics/vec.h"
@@ -56,6 +57,10 @@ Obstacles obstaclesOf(const physics::TableState& table);
 inline constexpr std::uint32_t ballBit(BallId id) {
   return std::uint32_t{1} << static_cast<unsigned>(id);
 }
+// Whether a ball's centre moving straight from `a` to `b` stays `clearance` (m) or more from
+// every obstacle not in `ignore`; at 2R the balls do not touch.
+bool segmentClear(Vec2 a, Vec2 b, const Obstacles& obstacles, std::uint32_t ignore,
+                  double clearance = 2.0 * physics::kBallRadius);
 
 // Item 1, §2.1.1: the directions from `ball` whose straight path pockets it in `pocket` (its
 // centre crosses the mouth), narrowed by every obstacle not in `ignore` that the ball would
@@ -70,6 +75,8 @@ std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacle
 // Item 2, §2.1.2: the ghost ball, where the striking ball's centre must be at contact to send
 // `object` along `direction` (any length): object − 2R·direction/|direction|.
 Vec2 ghostBall(Vec2 object, Vec2 direction);
+// The same for a unit `direction`: object − 2R·direction.
+Vec2 ghostBallAlong(Vec2 object, Vec2 unit_direction);
 // The cut angle (rad) when a ball arriving along `approach` strikes an object ball so that it
 // leaves along `object_direction`. Strikes with a cut angle ≥ 90° are not reachable: the
 // striking ball would touch the object ball elsewhere first.
