@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -187,6 +188,31 @@ struct GameLine {
   std::optional<SteadyClock::time_point> finished;       // its game_ended notice
 };
 
+// How long one agent thought: the think_ms of each accepted submission (its own clock, the
+// decision's wall time), for the median and the total.
+struct ThinkTimes {
+  std::vector<double> ms;
+};
+
+void printThinkTimes(const std::string names[2], std::map<std::string, ThinkTimes> times) {
+  std::printf("\nthinking (each decision's wall time, as the agent measured it):\n");
+  std::printf("%-20s %9s %11s %11s %11s\n", "agent", "decisions", "median", "max", "total");
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double>& ms = times[names[k]].ms;
+    if (ms.empty()) {
+      std::printf("%-20s %9d %11s %11s %11s\n", names[k].c_str(), 0, "-", "-", "-");
+      continue;
+    }
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    const double median = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    double total = 0.0;
+    for (const double t : ms) total += t;
+    std::printf("%-20s %9zu %9.3f s %9.3f s %9.1f s\n", names[k].c_str(), n, median / 1000.0,
+                ms.back() / 1000.0, total / 1000.0);
+  }
+}
+
 volatile std::sig_atomic_t g_interrupted = 0;
 void onInterrupt(int) {
   g_interrupted = 1;
@@ -289,6 +315,7 @@ int runMatch(const MatchOptions& o) {
 
     // Wait until both agents have registered (create_match names registered agents).
     std::map<std::int64_t, GameLine> games;
+    std::map<std::string, ThinkTimes> think;  // by agent name
     int registered = 0;
     const auto pump = [&](int timeout_ms) -> std::optional<std::string> {
       std::vector<pollfd> fds;
@@ -307,6 +334,7 @@ int runMatch(const MatchOptions& o) {
           if (kind == "submitted" && ev["status"] == "accepted") {
             auto& g = games[std::atoll(ev["game_id"].c_str())];
             ++g.shots;
+            think[children[k].label].ms.push_back(std::atof(ev["think_ms"].c_str()));
           }
           if (kind == "game_ended") {
             auto& g = games[std::atoll(ev["game_id"].c_str())];
@@ -402,6 +430,7 @@ int runMatch(const MatchOptions& o) {
     }
 
     printResults(admin.call("results", {{"match_id", match_id}}));
+    printThinkTimes(names, think);
     // The server stops with the match unless --view; any server on the file shows the games.
     std::printf("\nreplays%s:\n", o.view ? ""
                                          : " (the server stops now: --view keeps it up, or run "

@@ -1,7 +1,8 @@
 // `ghostball match`: the one-command local match. Starts `ghostball-server serve` on a free
 // loopback port with a temporary (or given) database, two `ghostball-agent` processes, creates
 // the match through the server's protocol admin interface (create_match), shows a live line per
-// game, prints the results table (the server's `results`) and where the records are.
+// game, prints the results table (the server's `results`), each player's decision times (median
+// and total, from the agents' submitted events), the replay URLs and where the records are.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +12,8 @@ namespace ghostball::cli {
 
 struct MatchOptions {
   int games = 2;
-  std::string p1 = "greedy";
-  std::string p2 = "greedy";
+  std::string p1 = "jpool";    // the main job shows the strong player (issue 19) ...
+  std::string p2 = "greedy";   // ... against the baseline
   std::string db;              // empty: a temporary directory's match.db
   double clock = 600.0;        // s per player per game (0: no limit)
   double noise = 1.0;          // FastFiz Gaussian factor (0: none)

@@ -12,6 +12,7 @@
 #include "agent/planner/jpool_player.h"
 #include "agent/planner/params.h"
 #include "agent/planner/selection.h"
+#include "agent/planner/time_budget.h"
 #include "agent/player.h"
 #include "agent/shots/step_tree.h"
 #include "cli/plan.h"
@@ -237,6 +238,25 @@ TEST_CASE("jpool: a deadline in the past still gives a legal shot", "[agent][pla
   const rules::ShotReport r = playNoiseless(after, p.shot);
   CHECK(r.result != rules::ShotResult::kBadParams);
   CHECK(r.result != rules::ShotResult::kShotImpossible);
+}
+
+TEST_CASE("jpool: with a game clock the shot's budget is its share of the clock, not 2 s",
+          "[agent][planner]") {
+  using agent::planner::shotBudgetSeconds;
+  const PlannerParams p;
+  // No clock: the unlimited budget.
+  CHECK(shotBudgetSeconds(Clock::unlimited(), 7, p) == p.unlimited_shot_seconds);
+  // 600 s with 8 balls left: (600 - 1) / (8 × 1.6 + 2) ≈ 40 s, capped at max_shot_seconds, far
+  // above the unlimited budget's 2 s.
+  CHECK(shotBudgetSeconds(Clock::in(600.0), 8, p) == p.max_shot_seconds);
+  CHECK(p.max_shot_seconds > p.unlimited_shot_seconds);
+  // 20 s with 7 left: (20 - 1) / (7 × 1.6 + 2) ≈ 1.44 s, the clock's share (the test's own
+  // run time only lowers it).
+  const double share = shotBudgetSeconds(Clock::in(20.0), 7, p);
+  CHECK(share <= 19.0 / 13.2);
+  CHECK(share > 18.0 / 13.2);
+  // Nothing left beyond the reserve: no time.
+  CHECK(shotBudgetSeconds(Clock::in(0.5), 3, p) == 0.0);
 }
 
 TEST_CASE("jpool: ball-in-hand and behind-the-line placements are legal", "[agent][planner]") {

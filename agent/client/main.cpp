@@ -3,6 +3,7 @@
 // Events go to stdout as key=value lines (see agent/client/agent_client.h), logs to stderr.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   using namespace ghostball;
   CLI::App app{"ghostball-agent: plays 8-ball against a ghostball server"};
   agent::AgentClientOptions o;
-  std::string player = "greedy";
+  std::string player = "jpool";  // the strong player is the product (issue 19)
   std::uint64_t seed = 1;
   std::int64_t poll_ms = o.poll_wait.count();
   std::int64_t request_timeout_ms = o.connection.request_timeout.count();
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--seed", seed, "Seed of the player's random choices")->capture_default_str();
   agent::PlayerOptions player_options;
+  // Every hardware thread plans unless told otherwise (at least 1: the value may be unknown).
+  player_options.threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
   app.add_option("--params", player_options.params_file, "Planner parameter JSON (jpool)");
   app.add_option("--threads", player_options.threads, "Planning threads (jpool)")
       ->check(CLI::Range(1, 64))

@@ -55,6 +55,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("nine_position_targets", p.nine_position_targets);
   f("nine_speeds", p.nine_speeds);
   f("unlimited_shot_seconds", p.unlimited_shot_seconds);
+  f("max_shot_seconds", p.max_shot_seconds);
   f("reserve_seconds", p.reserve_seconds);
   f("shots_per_ball", p.shots_per_ball);
 }
@@ -102,6 +103,7 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.placements >= 1, "placements", "must be at least 1");
   need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
+  need(p.max_shot_seconds > 0.0, "max_shot_seconds", "must be positive");
   need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");
   need(p.shots_per_ball > 0.0, "shots_per_ball", "must be positive");
   need(p.theta_deg >= 0.0 && p.theta_deg < 90.0, "theta_deg", "must be in [0, 90)");

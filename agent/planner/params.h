@@ -90,8 +90,12 @@ struct PlannerParams {
 
   // --- Time (item 4) ---
   double unlimited_shot_seconds = 2.0;  // budget per shot when the game clock is unlimited
-  double reserve_seconds = 1.0;         // never planned into
-  double shots_per_ball = 1.6;          // expected shots per own ball left, for the budget
+  // With a game clock, the cap on one shot's share of it (issue 19: the clock's 600 s over 8
+  // balls is ~40 s a shot; the anytime search ends at its sample budget long before, so this
+  // only stops a wide ball-in-hand search from being cut at the unlimited budget's 2 s).
+  double max_shot_seconds = 30.0;
+  double reserve_seconds = 1.0;  // never planned into
+  double shots_per_ball = 1.6;   // expected shots per own ball left, for the budget
 
   bool operator==(const PlannerParams&) const = default;
 };

@@ -10,7 +10,7 @@ double shotBudgetSeconds(const Clock& clock, int own_balls_left, const PlannerPa
   const double usable = clock.remainingSeconds() - p.reserve_seconds;
   if (usable <= 0.0) return 0.0;
   const double expected_shots = std::max(1, own_balls_left) * p.shots_per_ball + 2.0;
-  return std::min(p.unlimited_shot_seconds, usable / expected_shots);
+  return std::min(p.max_shot_seconds, usable / expected_shots);
 }
 
 std::chrono::steady_clock::time_point shotDeadline(const Clock& clock, int own_balls_left,

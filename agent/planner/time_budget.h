@@ -12,7 +12,7 @@ namespace ghostball::agent::planner {
 
 // Seconds for this shot: with an unlimited clock params.unlimited_shot_seconds; else the time
 // left minus params.reserve_seconds shared over the shots still expected (own balls left ×
-// params.shots_per_ball, plus the 8 and one spare), never more than the unlimited budget.
+// params.shots_per_ball, plus the 8 and one spare), never more than params.max_shot_seconds.
 double shotBudgetSeconds(const Clock& clock, int own_balls_left, const PlannerParams& params);
 
 // The deadline of this shot: now + the budget, and never after the clock's own deadline.
