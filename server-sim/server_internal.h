@@ -45,13 +45,15 @@ class Server::ConnHandler : public protocol::SessionHandler,
     remote_ = s.remote();
     address_ = slot_ ? slot_->address() : protocol::addressOf(remote_);
     // An unregistered connection holds a place and a descriptor for nothing: it gets far less
-    // time than the line timeout to say hello and register.
+    // time than the line timeout to say hello and register. An admin session never registers:
+    // its hello with the admin token is what it had to say (`ghostball match` watches a match
+    // for as long as it lasts on one).
     if (server_.options_.register_deadline.count() > 0) {
       register_timer_ =
           std::make_unique<asio::steady_timer>(s.executor(), server_.options_.register_deadline);
       register_timer_->async_wait([weak = weak_from_this()](const boost::system::error_code& e) {
         auto self = weak.lock();
-        if (e || !self || self->agent_id_.load() != 0) return;
+        if (e || !self || self->agent_id_.load() != 0 || self->admin_) return;
         if (auto session = self->session())
           session->closeWithError(Error{ErrorCode::kTimeout, "no register_agent in time"},
                                   protocol::CloseCause::kReadTimeout);

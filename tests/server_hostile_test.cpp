@@ -166,6 +166,31 @@ TEST_CASE("hostile: an idle unregistered connection is closed at the register de
   s.stop();
 }
 
+TEST_CASE("hostile: an admin session outlives the register deadline", "[hostile]") {
+  auto o = serverOptions(tempDb("hostile-admin-deadline"));
+  o.register_deadline = 300ms;
+  server::Server s(o);
+  quietLogs();
+  REQUIRE_FALSE(s.start());
+  const int fd = connectFrom("127.0.0.2", s.port(), 3s);
+  REQUIRE(fd >= 0);
+  REQUIRE(sendAll(fd, json{{"type", "hello"},
+                           {"id", 1},
+                           {"protocol", "ghostball"},
+                           {"version", 1},
+                           {"admin_token", s.adminToken()}}
+                              .dump() +
+                          "\n"));
+  CHECK(json::parse(readLine(fd))["type"] == "hello_result");
+  // Past the deadline (what closes an unregistered agent's connection) it still answers.
+  std::this_thread::sleep_for(900ms);
+  REQUIRE(sendAll(fd, R"({"type":"ping","id":2})"
+                      "\n"));
+  CHECK(json::parse(readLine(fd))["type"] == "ping_result");
+  ::close(fd);
+  s.stop();
+}
+
 TEST_CASE("hostile: an idle-socket flood from one address does not lock out an agent",
           "[hostile]") {
   auto o = serverOptions(tempDb("hostile-idle"));
