@@ -8,10 +8,16 @@
 //   match     A against B, breaks alternating
 //   runout    from each GameState of a file until the turn is lost
 //   positions writes such a file, reproducibly from a seed
+//
+// Shards (issue 18): `--shard K/N` plays games K, K+N, … of the run, each seeded exactly as in the
+// full run, and its JSON carries every game's tallies, so mergeEvalJson of the N shards' JSON is
+// the full run's JSON (decision times and wall time aside: they are measured, not computed).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +27,17 @@
 
 namespace ghostball::cli {
 
+// Which games of a run this process plays: index, index + count, … ({0, 1}: all of them).
+struct Shard {
+  int index = 0;
+  int count = 1;
+  bool operator==(const Shard&) const = default;
+};
+// "K/N" with 0 <= K < N; throws std::invalid_argument otherwise.
+Shard parseShard(const std::string& text);
+// The games of a run of `total` games that `shard` plays, in increasing order.
+std::vector<int> shardGames(int total, Shard shard);
+
 struct EvalOptions {
   int games = 200;
   double noise = 1.0;  // × E_FastFiz (physics::kFastFizSigmas); 0: none
@@ -28,7 +45,16 @@ struct EvalOptions {
   int jobs = 0;  // games in parallel; 0: the hardware threads
   std::string player = "greedy";
   std::string params_file;  // agent::PlayerOptions::params_file
-  int threads = 1;          // agent::PlayerOptions::threads
+  // The contents of params_file when the caller read it already (a Dask worker on another host
+  // has no such file); params_file then only names it in the results.
+  std::string params_text;
+  // match: B's parameters (default: params_file's, shared), as above.
+  std::string params_b_file, params_b_text;
+  // match: games 2k and 2k+1 share the seed of pair k (the same rack and noise stream), A breaking
+  // the first and B the second, so a pair's score cancels the luck of the rack (the SPRT's pairs).
+  bool paired = false;
+  Shard shard;
+  int threads = 1;  // agent::PlayerOptions::threads
   std::string opponent = "conceder";
   std::string ruleset = "fastfiz";  // fastfiz | bca
   std::string game = "eight";       // rules::gameTypeName: eight | nine
@@ -99,17 +125,19 @@ struct SideTally {
 };
 
 struct GameTally {
+  int index = 0;  // the game's number in the run (its seed is evalGameSeed(seed, index))
   agent::LocalGameResult result;
   SideTally side[2];  // 0: player A (who broke, or who is to move in a runout position)
 };
 
-// Builds players (throws std::invalid_argument for an unknown name or a bad params file).
+// Builds players (throws std::invalid_argument for an unknown name or a bad params file). `side`
+// 1 is match's B, with B's parameters.
 std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_t seed,
-                                           const EvalOptions& o);
+                                           const EvalOptions& o, int side = 0);
 agent::LocalGameOptions localOptions(const EvalOptions& o);
 
-// Plays `count` games on o.jobs threads; `play(i)` plays game i and must depend on i only.
-// Returns the tallies in game order.
+// Plays o.shard's games of a run of `count` on o.jobs threads; `play(i)` plays game i and must
+// depend on i only. Returns the tallies (index set) in game order.
 std::vector<GameTally> runGames(int count, const EvalOptions& o, const std::string& label,
                                 const std::function<GameTally(int)>& play);
 
@@ -137,8 +165,9 @@ struct OffBreakResult {
   int break_shots = 0, break_kept = 0, breaks_pocketing = 0;
   int loss_causes[kLossCauses] = {};
   TimeStats think;
-  double seconds = 0.0;        // wall time of the run
-  std::string lost_positions;  // lostPositionsText of the games, the measured player's side
+  double seconds = 0.0;            // wall time of the run
+  std::string lost_positions;      // lostPositionsText of the games, the measured player's side
+  std::vector<GameTally> tallies;  // the games played (a shard's), for the JSON and merging
 };
 
 // Off-break games (the player breaks, the conceder answers): the numbers of both offbreak and
@@ -146,6 +175,8 @@ struct OffBreakResult {
 OffBreakResult evalOffBreak(const EvalOptions& o);
 // success: the same games against o.opponent (the conceder by default, as §5.2 did).
 OffBreakResult evalSuccess(const EvalOptions& o);
+// The figures of offbreak and success from the games' tallies (in game order).
+OffBreakResult summarizeOffBreak(std::vector<GameTally> games);
 void printOffBreak(std::ostream& os, const EvalOptions& o, const OffBreakResult& r);
 void printSuccess(std::ostream& os, const EvalOptions& o, const OffBreakResult& r);
 
@@ -162,8 +193,15 @@ struct MatchResult {
   int games = 0, draws = 0;
   MatchSide side[2];
   double seconds = 0.0;
+  std::vector<GameTally> tallies;
 };
 MatchResult evalMatch(const EvalOptions& o, const std::string& a, const std::string& b);
+// Game i of a match: A breaks the even games; side 0 of its tally is the breaker.
+inline bool matchABreaks(int game) {
+  return game % 2 == 0;
+}
+MatchResult summarizeMatch(const std::string& a, const std::string& b,
+                           std::vector<GameTally> games);
 void printMatch(std::ostream& os, const EvalOptions& o, const MatchResult& r);
 
 // Reads a positions file: one FastFiz GameState string per line; blank lines and lines starting
@@ -183,8 +221,10 @@ struct RunoutResult {
   TimeStats think;
   double seconds = 0.0;
   std::string lost_positions;  // lostPositionsText of the runs
+  std::vector<GameTally> tallies;
 };
 RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState>& positions);
+RunoutResult summarizeRunout(std::vector<GameTally> games);
 void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
 
 // `count` mid-game positions of `game` with a shot required: from seeded racks, greedy against
@@ -192,13 +232,23 @@ void printRunout(std::ostream& os, const EvalOptions& o, const RunoutResult& r);
 std::vector<rules::GameState> generatePositions(int count, std::uint64_t seed,
                                                 rules::GameType game = rules::GameType::kEightBall);
 
-// The lost-turn positions of `games` as a positions file (parsePositions reads it back); game i
-// of the run is tallies[i].
+// The lost-turn positions of `games` as a positions file (parsePositions reads it back), each
+// named by its game's index in the run.
 std::string lostPositionsText(const std::vector<GameTally>& games, int side);
 
-// JSON forms (written by --json).
+// JSON forms (written by --json). o.games is the whole run's (runout: its positions), of which
+// o.shard's games are in `r`; each game's tallies are under "per_game".
 std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const char* command);
 std::string matchJson(const EvalOptions& o, const MatchResult& r);
 std::string runoutJson(const EvalOptions& o, const RunoutResult& r);
+
+// What an eval command printed and wrote: its table, its JSON and its lost positions.
+struct EvalOutput {
+  std::string table, json, lost_positions;
+};
+// `ghostball eval merge`: the JSON of the shards of one run (the same command and options, every
+// shard of 0/N … N-1/N once) as the unsharded run's EvalOutput. Throws std::invalid_argument
+// naming what does not fit (another command, other options, a missing or repeated shard).
+EvalOutput mergeEvalJson(const std::vector<std::string>& shard_json);
 
 }  // namespace ghostball::cli

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include "agent/player.h"
@@ -21,7 +22,12 @@ struct EvalCli {
   CLI::App* runout = nullptr;
   CLI::App* positions = nullptr;
   CLI::App* break_search = nullptr;
+  CLI::App* merge = nullptr;
   EvalOptions offbreak_o, success_o, match_o, runout_o;
+  std::string offbreak_shard = "0/1", success_shard = "0/1", match_shard = "0/1",
+              runout_shard = "0/1";
+  std::vector<std::string> merge_files;
+  std::string merge_json, merge_lost_positions;
   std::string match_a = "greedy", match_b = "random";
   std::string runout_file;
   int positions_count = 100;
@@ -53,8 +59,21 @@ CLI::Option* gameFlag(CLI::App* c, std::string& game) {
       ->capture_default_str();
 }
 
-void commonFlags(CLI::App* c, EvalOptions& o, bool with_games, bool with_player) {
+void commonFlags(CLI::App* c, EvalOptions& o, std::string& shard, bool with_games,
+                 bool with_player) {
   gameFlag(c, o.game);
+  c->add_option("--shard", shard,
+                "K/N: play games K, K+N, ... of the run, each seeded as in the full run (merge "
+                "the shards' --json with `eval merge`)")
+      ->check([](const std::string& v) {
+        try {
+          parseShard(v);
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      })
+      ->capture_default_str();
   if (with_games) {
     c->add_option("--games", o.games, "Games to play")
         ->check(CLI::Range(1, 1000000))
@@ -100,23 +119,28 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
 
   c.offbreak = c.eval->add_subcommand(
       "offbreak", "Wins off the break against the conceder (thesis 5.1), why the others were lost");
-  commonFlags(c.offbreak, c.offbreak_o, true, true);
+  commonFlags(c.offbreak, c.offbreak_o, c.offbreak_shard, true, true);
 
   c.success =
       c.eval->add_subcommand("success", "Shot success rate and average streak length (thesis 5.2)");
-  commonFlags(c.success, c.success_o, true, true);
+  commonFlags(c.success, c.success_o, c.success_shard, true, true);
   c.success->add_option("--opponent", c.success_o.opponent, "Who answers (the thesis: conceder)")
       ->capture_default_str();
 
   c.match = c.eval->add_subcommand("match", "Head-to-head between two players, breaks alternating");
   c.match_o.games = 100;
-  commonFlags(c.match, c.match_o, true, false);
+  commonFlags(c.match, c.match_o, c.match_shard, true, false);
   c.match->add_option("A", c.match_a, "First player (breaks game 1)")->required();
   c.match->add_option("B", c.match_b, "Second player")->required();
+  c.match->add_option("--params-b", c.match_o.params_b_file,
+                      "B's parameter file (JSON; default: --params, shared)");
+  c.match->add_flag("--paired", c.match_o.paired,
+                    "Games 2k and 2k+1 on one seed (the same rack), A breaking the first, B the "
+                    "second");
 
   c.runout = c.eval->add_subcommand(
       "runout", "Play each position of a file until the turn is lost: run-outs, balls pocketed");
-  commonFlags(c.runout, c.runout_o, false, true);
+  commonFlags(c.runout, c.runout_o, c.runout_shard, false, true);
   c.runout->add_option("--positions", c.runout_file, "One FastFiz GameState string per line")
       ->required();
 
@@ -127,6 +151,15 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
       ->capture_default_str();
   c.positions->add_option("--seed", c.positions_seed, "Seed")->capture_default_str();
   gameFlag(c.positions, c.positions_game);
+
+  c.merge = c.eval->add_subcommand(
+      "merge", "Combine the --json of the shards of one run into the unsharded run's result");
+  c.merge->add_option("SHARDS", c.merge_files, "The shards' JSON files (every K/N once)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c.merge->add_option("--json", c.merge_json, "Write the merged results as JSON here");
+  c.merge->add_option("--lost-positions", c.merge_lost_positions,
+                      "Write the merged lost positions here (offbreak, success, runout)");
 
   BreakSearchCliOptions& b = c.break_o;
   c.break_search = app.add_subcommand(
@@ -160,46 +193,81 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
   return cli;
 }
 
+namespace {
+
+std::string readText(const std::string& path, const EvalFiles& files) {
+  if (const auto it = files.find(path); it != files.end()) return it->second;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The command's options with its shard and the texts the caller handed over in `files`.
+EvalOptions withShard(EvalOptions o, const std::string& shard, const EvalFiles& files) {
+  o.shard = parseShard(shard);
+  if (const auto it = files.find(o.params_file); !o.params_file.empty() && it != files.end())
+    o.params_text = it->second;
+  if (const auto it = files.find(o.params_b_file); !o.params_b_file.empty() && it != files.end())
+    o.params_b_text = it->second;
+  return o;
+}
+
+}  // namespace
+
+std::optional<EvalOutput> evalOutput(const EvalCli& c, const EvalFiles& files) {
+  if (!*c.eval) return std::nullopt;
+  EvalOutput out;
+  std::ostringstream table;
+  if (*c.offbreak) {
+    const EvalOptions o = withShard(c.offbreak_o, c.offbreak_shard, files);
+    const OffBreakResult r = evalOffBreak(o);
+    printOffBreak(table, o, r);
+    out.json = offBreakJson(o, r, "offbreak");
+    out.lost_positions = r.lost_positions;
+  } else if (*c.success) {
+    const EvalOptions o = withShard(c.success_o, c.success_shard, files);
+    const OffBreakResult r = evalSuccess(o);
+    printSuccess(table, o, r);
+    out.json = offBreakJson(o, r, "success");
+    out.lost_positions = r.lost_positions;
+  } else if (*c.match) {
+    const EvalOptions o = withShard(c.match_o, c.match_shard, files);
+    const MatchResult r = evalMatch(o, c.match_a, c.match_b);
+    printMatch(table, o, r);
+    out.json = matchJson(o, r);
+  } else if (*c.runout) {
+    EvalOptions o = withShard(c.runout_o, c.runout_shard, files);
+    const auto given = files.find(c.runout_file);
+    const std::vector<rules::GameState> positions =
+        given != files.end() ? parsePositions(given->second, c.runout_file)
+                             : readPositionsFile(c.runout_file);
+    const rules::GameType game = evalGameType(o);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      if (positions[i].game_type != game) {
+        throw std::invalid_argument(
+            c.runout_file + ": position " + std::to_string(i + 1) + " is a game of " +
+            std::string(rules::gameTypeName(positions[i].game_type)) + ", not of --game " + o.game);
+      }
+    }
+    o.games = static_cast<int>(positions.size());  // the run's games, for the JSON and merging
+    const RunoutResult r = evalRunout(o, positions);
+    printRunout(table, o, r);
+    out.json = runoutJson(o, r);
+    out.lost_positions = r.lost_positions;
+  } else if (*c.merge) {
+    std::vector<std::string> texts;
+    for (const std::string& f : c.merge_files) texts.push_back(readText(f, files));
+    return mergeEvalJson(texts);
+  } else {
+    return std::nullopt;
+  }
+  out.table = table.str();
+  return out;
+}
+
 std::optional<int> runEvalCli(const EvalCli& c) {
   if (*c.break_search) return runBreakSearch(c.break_o);
   if (!*c.eval) return std::nullopt;
-  if (*c.offbreak) {
-    const OffBreakResult r = evalOffBreak(c.offbreak_o);
-    printOffBreak(std::cout, c.offbreak_o, r);
-    writeJson(c.offbreak_o.json, offBreakJson(c.offbreak_o, r, "offbreak"));
-    writeText(c.offbreak_o.lost_positions, r.lost_positions);
-    return 0;
-  }
-  if (*c.success) {
-    const OffBreakResult r = evalSuccess(c.success_o);
-    printSuccess(std::cout, c.success_o, r);
-    writeJson(c.success_o.json, offBreakJson(c.success_o, r, "success"));
-    writeText(c.success_o.lost_positions, r.lost_positions);
-    return 0;
-  }
-  if (*c.match) {
-    const MatchResult r = evalMatch(c.match_o, c.match_a, c.match_b);
-    printMatch(std::cout, c.match_o, r);
-    writeJson(c.match_o.json, matchJson(c.match_o, r));
-    return 0;
-  }
-  if (*c.runout) {
-    const std::vector<rules::GameState> positions = readPositionsFile(c.runout_file);
-    const rules::GameType game = evalGameType(c.runout_o);
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-      if (positions[i].game_type != game) {
-        throw std::invalid_argument(c.runout_file + ": position " + std::to_string(i + 1) +
-                                    " is a game of " +
-                                    std::string(rules::gameTypeName(positions[i].game_type)) +
-                                    ", not of --game " + c.runout_o.game);
-      }
-    }
-    const RunoutResult r = evalRunout(c.runout_o, positions);
-    printRunout(std::cout, c.runout_o, r);
-    writeJson(c.runout_o.json, runoutJson(c.runout_o, r));
-    writeText(c.runout_o.lost_positions, r.lost_positions);
-    return 0;
-  }
   if (*c.positions) {
     const rules::GameType game = *rules::gameTypeFromName(c.positions_game);
     const bool nine = game == rules::GameType::kNineBall;
@@ -212,7 +280,17 @@ std::optional<int> runEvalCli(const EvalCli& c) {
     }
     return 0;
   }
-  return std::nullopt;
+  const std::optional<EvalOutput> out = evalOutput(c, {});
+  if (!out) return std::nullopt;
+  const EvalOptions* chosen = *c.offbreak  ? &c.offbreak_o
+                              : *c.success ? &c.success_o
+                              : *c.match   ? &c.match_o
+                              : *c.runout  ? &c.runout_o
+                                           : nullptr;
+  std::cout << out->table;
+  writeJson(chosen ? chosen->json : c.merge_json, out->json);
+  writeText(chosen ? chosen->lost_positions : c.merge_lost_positions, out->lost_positions);
+  return 0;
 }
 
 }  // namespace ghostball::cli

@@ -20,22 +20,29 @@ using namespace report;
 MatchResult evalMatch(const EvalOptions& o, const std::string& a, const std::string& b) {
   const auto t0 = std::chrono::steady_clock::now();
   const agent::LocalGameOptions lo = localOptions(o);
-  buildPlayer(a, 1, o);
-  buildPlayer(b, 1, o);
-  const std::vector<GameTally> games = runGames(o.games, o, "eval match", [&](int i) {
-    const std::uint64_t gs = evalGameSeed(o.seed, i);
-    // Breaks alternate: A breaks the even games. Player seeds follow the player, not the side.
-    auto pa = buildPlayer(a, evalPlayerSeed(gs, 0), o);
-    auto pb = buildPlayer(b, evalPlayerSeed(gs, 1), o);
-    return i % 2 == 0 ? playTallied(*pa, *pb, gs, lo) : playTallied(*pb, *pa, gs, lo);
-  });
+  buildPlayer(a, 1, o, 0);
+  buildPlayer(b, 1, o, 1);
+  MatchResult r = summarizeMatch(
+      a, b, runGames(o.games, o, "eval match", [&](int i) {
+        // Paired: both games of a pair on the pair's seed, so each player breaks the same rack.
+        const std::uint64_t gs = evalGameSeed(o.seed, o.paired ? i / 2 : i);
+        // Breaks alternate: A breaks the even games. Player seeds follow the player, not the side.
+        auto pa = buildPlayer(a, evalPlayerSeed(gs, 0), o, 0);
+        auto pb = buildPlayer(b, evalPlayerSeed(gs, 1), o, 1);
+        return matchABreaks(i) ? playTallied(*pa, *pb, gs, lo) : playTallied(*pb, *pa, gs, lo);
+      }));
+  r.seconds = secondsSince(t0);
+  return r;
+}
+
+MatchResult summarizeMatch(const std::string& a, const std::string& b,
+                           std::vector<GameTally> games) {
   MatchResult r;
   r.side[0].name = a;
   r.side[1].name = b;
   std::vector<double> think[2];
-  for (std::size_t i = 0; i < games.size(); ++i) {
-    const GameTally& g = games[i];
-    const bool a_breaks = i % 2 == 0;
+  for (const GameTally& g : games) {
+    const bool a_breaks = matchABreaks(g.index);
     const auto who = [&](int side) { return a_breaks ? side : 1 - side; };  // side -> player
     ++r.games;
     ++r.side[who(0)].breaks;
@@ -58,7 +65,7 @@ MatchResult evalMatch(const EvalOptions& o, const std::string& a, const std::str
     if (g.result.end == agent::GameEnd::kTimeLoss) ++r.side[who(1 - g.result.winner)].time_losses;
   }
   for (int k = 0; k < 2; ++k) r.side[k].think = timeStats(std::move(think[k]));
-  r.seconds = secondsSince(t0);
+  r.tallies = std::move(games);
   return r;
 }
 
@@ -89,6 +96,8 @@ std::string matchJson(const EvalOptions& o, const MatchResult& r) {
   j["options"] = optionsJson(o);
   j["options"].erase("player");  // match names its players below
   j["options"].erase("opponent");
+  j["options"]["params_b"] = o.params_b_file;
+  j["options"]["paired"] = o.paired;
   j["games"] = r.games;
   j["draws"] = r.draws;
   for (const MatchSide& m : r.side) {
@@ -105,6 +114,7 @@ std::string matchJson(const EvalOptions& o, const MatchResult& r) {
                             {"lost_turn_causes", causesJson(m.loss_causes)}});
   }
   j["seconds"] = r.seconds;
+  addShardJson(j, o, r.tallies);
   return j.dump(2);
 }
 

@@ -25,14 +25,21 @@ OffBreakResult breakerGames(const EvalOptions& o, const std::string& opponent,
   const agent::LocalGameOptions lo = localOptions(o);
   buildPlayer(o.player, 1, o);  // fail before the pool starts on an unknown name or bad file
   buildPlayer(opponent, 1, o);
-  const std::vector<GameTally> games = runGames(o.games, o, label, [&](int i) {
+  OffBreakResult r = summarizeOffBreak(runGames(o.games, o, label, [&](int i) {
     const std::uint64_t gs = evalGameSeed(o.seed, i);
     auto p = buildPlayer(o.player, evalPlayerSeed(gs, 0), o);
     auto q = buildPlayer(opponent, evalPlayerSeed(gs, 1), o);
     return playTallied(*p, *q, gs, lo);
-  });
+  }));
+  r.seconds = secondsSince(t0);
+  return r;
+}
+
+}  // namespace
+
+OffBreakResult summarizeOffBreak(std::vector<GameTally> games) {
   OffBreakResult r;
-  r.games = o.games;
+  r.games = static_cast<int>(games.size());
   std::vector<double> think;
   for (const GameTally& g : games) {
     const SideTally& s = g.side[0];
@@ -56,11 +63,9 @@ OffBreakResult breakerGames(const EvalOptions& o, const std::string& opponent,
   }
   r.think = timeStats(std::move(think));
   r.lost_positions = lostPositionsText(games, 0);
-  r.seconds = secondsSince(t0);
+  r.tallies = std::move(games);
   return r;
 }
-
-}  // namespace
 
 OffBreakResult evalOffBreak(const EvalOptions& o) {
   return breakerGames(o, "conceder", "eval offbreak");
@@ -137,6 +142,7 @@ std::string offBreakJson(const EvalOptions& o, const OffBreakResult& r, const ch
   j["decision_time"] = timeJson(r.think);
   j["lost_turn_causes"] = causesJson(r.loss_causes);
   j["seconds"] = r.seconds;
+  addShardJson(j, o, r.tallies);
   return j.dump(2);
 }
 

@@ -22,5 +22,13 @@ nlohmann::json causesJson(const int (&c)[kLossCauses]);
 nlohmann::json timeJson(const TimeStats& t);
 nlohmann::json proportionJson(const agent::Proportion& p);
 nlohmann::json optionsJson(const EvalOptions& o);
+// The options optionsJson wrote (match's params_b and paired too); absent keys keep defaults.
+EvalOptions optionsFromJson(const nlohmann::json& j);
+// One game's tallies as JSON and back: everything the summaries read, so the figures of merged
+// shards are computed from the very numbers the unsharded run would have used.
+nlohmann::json tallyJson(const GameTally& g);
+GameTally tallyFromJson(const nlohmann::json& j);
+// "shard": "K/N" and "per_game": the games' tallies.
+void addShardJson(nlohmann::json& j, const EvalOptions& o, const std::vector<GameTally>& games);
 
 }  // namespace ghostball::cli::report

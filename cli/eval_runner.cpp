@@ -13,6 +13,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
+#include "agent/planner/jpool_player.h"
+#include "agent/planner/params.h"
 #include "agent/players.h"
 #include "cli/eval.h"
 #include "physics/seed_mix.h"
@@ -156,10 +160,54 @@ rules::GameType evalGameType(const EvalOptions& o) {
   return *g;
 }
 
+Shard parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto number = [&](const std::string& part) {
+    std::size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(part, &used);
+    } catch (const std::exception&) {
+      used = std::string::npos;
+    }
+    if (part.empty() || used != part.size()) v = -1;
+    return v;
+  };
+  Shard s;
+  if (slash != std::string::npos) {
+    s.index = number(text.substr(0, slash));
+    s.count = number(text.substr(slash + 1));
+  }
+  if (slash == std::string::npos || s.index < 0 || s.count < 1 || s.index >= s.count) {
+    throw std::invalid_argument("--shard " + text + ": K/N with 0 <= K < N");
+  }
+  return s;
+}
+
+std::vector<int> shardGames(int total, Shard shard) {
+  std::vector<int> games;
+  for (int i = shard.index; i < total; i += shard.count) games.push_back(i);
+  return games;
+}
+
 std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_t seed,
-                                           const EvalOptions& o) {
-  // The conceder and the baselines take no options; the planners read o.params_file / threads.
-  auto p = agent::makePlayer(name, seed, agent::PlayerOptions{o.params_file, o.threads});
+                                           const EvalOptions& o, int side) {
+  const bool b_own = side == 1 && (!o.params_b_file.empty() || !o.params_b_text.empty());
+  const std::string& file = b_own ? o.params_b_file : o.params_file;
+  const std::string& text = b_own ? o.params_b_text : o.params_text;
+  if (name == "jpool" && !text.empty()) {
+    // The same parameters makePlayer would read from `file` (paramsFromJson is loadParams' parser).
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(file + ": not JSON (" + e.what() + ")");
+    }
+    return std::make_unique<agent::planner::JPoolPlayer>(agent::planner::paramsFromJson(j, file),
+                                                         std::max(1, o.threads), seed);
+  }
+  // The conceder and the baselines take no options; the planners read the params file / threads.
+  auto p = agent::makePlayer(name, seed, agent::PlayerOptions{file, o.threads});
   if (!p) {
     std::string names;
     for (const std::string& n : agent::playerNames()) names += (names.empty() ? "" : ", ") + n;
@@ -177,9 +225,11 @@ agent::LocalGameOptions localOptions(const EvalOptions& o) {
   return lo;
 }
 
-std::vector<GameTally> runGames(int count, const EvalOptions& o, const std::string& label,
+std::vector<GameTally> runGames(int run_games, const EvalOptions& o, const std::string& label,
                                 const std::function<GameTally(int)>& play) {
-  std::vector<GameTally> out(static_cast<std::size_t>(std::max(0, count)));
+  const std::vector<int> indices = shardGames(run_games, o.shard);
+  const int count = static_cast<int>(indices.size());
+  std::vector<GameTally> out(indices.size());
   int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::clamp(jobs, 1, std::max(1, count));
   std::atomic<int> next{0};
@@ -189,7 +239,9 @@ std::vector<GameTally> runGames(int count, const EvalOptions& o, const std::stri
   const auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < count;) {
       try {
-        out[static_cast<std::size_t>(i)] = play(i);
+        const int game = indices[static_cast<std::size_t>(i)];
+        out[static_cast<std::size_t>(i)] = play(game);
+        out[static_cast<std::size_t>(i)].index = game;
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -290,9 +342,9 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
 
 std::string lostPositionsText(const std::vector<GameTally>& games, int side) {
   std::string out;
-  for (std::size_t i = 0; i < games.size(); ++i) {
-    for (const LostPosition& p : games[i].side[side].lost_positions) {
-      out += "# game " + std::to_string(i) + ": " + p.comment + "\n" + p.state + "\n";
+  for (const GameTally& g : games) {
+    for (const LostPosition& p : g.side[side].lost_positions) {
+      out += "# game " + std::to_string(g.index) + ": " + p.comment + "\n" + p.state + "\n";
     }
   }
   return out;

@@ -22,7 +22,7 @@ RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState
   const agent::LocalGameOptions lo = localOptions(o);
   buildPlayer(o.player, 1, o);
   const int n = static_cast<int>(positions.size());
-  const std::vector<GameTally> games = runGames(n, o, "eval runout", [&](int i) {
+  RunoutResult r = summarizeRunout(runGames(n, o, "eval runout", [&](int i) {
     const std::uint64_t gs = evalGameSeed(o.seed, i);
     rules::GameState start = positions[static_cast<std::size_t>(i)];
     if (o.clock > 0.0) start.time_left = start.time_left_opp = o.clock;
@@ -35,9 +35,14 @@ RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState
         side == 0 ? playTallied(*p, *c, gs, lo, &start, 0) : playTallied(*c, *p, gs, lo, &start, 1);
     if (side == 1) std::swap(t.side[0], t.side[1]);  // side[0]: the player
     return t;
-  });
+  }));
+  r.seconds = secondsSince(t0);
+  return r;
+}
+
+RunoutResult summarizeRunout(std::vector<GameTally> games) {
   RunoutResult r;
-  r.positions = n;
+  r.positions = static_cast<int>(games.size());
   std::vector<double> think;
   for (const GameTally& g : games) {
     const SideTally& s = g.side[0];
@@ -53,7 +58,7 @@ RunoutResult evalRunout(const EvalOptions& o, const std::vector<rules::GameState
   }
   r.think = timeStats(std::move(think));
   r.lost_positions = lostPositionsText(games, 0);
-  r.seconds = secondsSince(t0);
+  r.tallies = std::move(games);
   return r;
 }
 
@@ -91,6 +96,7 @@ std::string runoutJson(const EvalOptions& o, const RunoutResult& r) {
   j["decision_time"] = timeJson(r.think);
   j["lost_turn_causes"] = causesJson(r.loss_causes);
   j["seconds"] = r.seconds;
+  addShardJson(j, o, r.tallies);
   return j.dump(2);
 }
 

@@ -30,10 +30,13 @@ endfunction()
 ghostball_pic_twin(ghostball_physics)
 ghostball_pic_twin(ghostball_rules)
 ghostball_pic_twin(ghostball_agent)
+ghostball_pic_twin(ghostball_eval)
 target_link_libraries(ghostball_physics_pic PUBLIC GSL::gsl)
 target_link_libraries(ghostball_rules_pic PUBLIC ghostball_physics_pic)
 target_link_libraries(ghostball_agent_pic PUBLIC ghostball_rules_pic nlohmann_json::nlohmann_json
   Threads::Threads)
+target_link_libraries(ghostball_eval_pic PUBLIC ghostball_agent_pic nlohmann_json::nlohmann_json
+  CLI11::CLI11)
 
 set(GHOSTBALL_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/ghostball)
 pybind11_add_module(ghostball_python MODULE NO_EXTRAS  # no LTO: the engine is built as for the executables
@@ -44,12 +47,13 @@ pybind11_add_module(ghostball_python MODULE NO_EXTRAS  # no LTO: the engine is b
   src/conversions.cpp
   src/player_binding.cpp
   src/analysis_binding.cpp
+  src/eval_binding.cpp
 )
 set_target_properties(ghostball_python PROPERTIES
   OUTPUT_NAME _ghostball
   LIBRARY_OUTPUT_DIRECTORY ${GHOSTBALL_PY_DIR})
 target_include_directories(ghostball_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ghostball_python PRIVATE ghostball_agent_pic ghostball_warnings)
+target_link_libraries(ghostball_python PRIVATE ghostball_eval_pic ghostball_agent_pic ghostball_warnings)
 
 # The pure-Python half of the package, copied beside the extension at build time.
 file(GLOB GHOSTBALL_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ghostball/*.py

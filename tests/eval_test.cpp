@@ -13,11 +13,14 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "agent/break/break_search.h"
 #include "agent/break/stored_break.h"
 #include "agent/local_game.h"
 #include "agent/player.h"
 #include "cli/eval.h"
+#include "cli/eval_cli.h"
 #include "process_support.h"
 #include "rules/game.h"
 #include "rules/game_codec.h"
@@ -73,7 +76,157 @@ class SlowPlayer final : public agent::Player {
   std::unique_ptr<agent::Player> inner_ = agent::makePlayer("greedy", 1);
 };
 
+// A GameState string with its two clocks (its third and fourth fields) blanked: the time left is
+// measured (the wall time of the decisions before), the rest of the position is computed.
+std::string withoutClocks(const std::string& state) {
+  std::istringstream in(state);
+  std::string out, field;
+  for (int k = 0; in >> field; ++k) out += (k == 0 ? "" : " ") + (k == 2 || k == 3 ? "T" : field);
+  return out;
+}
+
+// A positions file with the clocks of its positions blanked.
+std::string withoutClocksText(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    out += (line.rfind('#', 0) == 0 ? line : withoutClocks(line)) + "\n";
+  }
+  return out;
+}
+
+// An eval JSON without what a run measures rather than computes: its wall time, its decision
+// times (the summary's and each game's) and the clocks of the lost positions.
+nlohmann::json computedPart(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("seconds");
+  j.erase("decision_time");
+  if (j.contains("players")) {
+    for (nlohmann::json& p : j["players"]) p.erase("decision_time");
+  }
+  for (nlohmann::json& g : j.at("per_game")) {
+    for (nlohmann::json& side : g.at("sides")) {
+      side.erase("think_s");
+      for (nlohmann::json& p : side.at("lost_positions")) p[1] = withoutClocks(p[1]);
+    }
+  }
+  return j;
+}
+
 }  // namespace
+
+TEST_CASE("eval --shard: the merged shards are the unsharded run, game for game", "[eval]") {
+  const std::string run_flags = "eval offbreak --player greedy --games 6 --seed 11 --no-progress";
+  const auto full = tempFile("full.json", "");
+  REQUIRE(run(kCli + run_flags + " --json " + full.string()).status == 0);
+  std::vector<std::filesystem::path> shards;
+  std::string shard_args;
+  for (int k = 0; k < 3; ++k) {
+    shards.push_back(tempFile("shard" + std::to_string(k) + ".json", ""));
+    const Run r = run(kCli + run_flags + " --shard " + std::to_string(k) + "/3 --json " +
+                      shards.back().string());
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    shard_args += " " + shards.back().string();
+  }
+  const auto merged = tempFile("merged.json", "");
+  const Run m = run(kCli + "eval merge" + shard_args + " --json " + merged.string());
+  INFO(m.output);
+  REQUIRE(m.status == 0);
+  CHECK(m.output.find("6 games") != std::string::npos);
+  const nlohmann::json want = computedPart(readFile(full));
+  CHECK(computedPart(readFile(merged)) == want);
+  // Shard 1/3 played games 1 and 4, each exactly as the full run played it.
+  const nlohmann::json one = computedPart(readFile(shards[1]));
+  REQUIRE(one.at("per_game").size() == 2);
+  CHECK(one["per_game"][0] == want["per_game"][1]);
+  CHECK(one["per_game"][1] == want["per_game"][4]);
+  CHECK(one["games"] == 2);
+  CHECK(one["options"]["games"] == 6);
+}
+
+TEST_CASE("merged match and runout shards are the unsharded runs", "[eval]") {
+  cli::EvalOptions o = quiet("", 6, 1);
+  o.paired = true;
+  std::vector<std::string> shards;
+  for (int k = 0; k < 3; ++k) {
+    o.shard = {k, 3};
+    shards.push_back(cli::matchJson(o, cli::evalMatch(o, "greedy", "random")));
+  }
+  o.shard = {};
+  const std::string full = cli::matchJson(o, cli::evalMatch(o, "greedy", "random"));
+  // Out of order on purpose: the merge puts the games back in order.
+  const cli::EvalOutput merged = cli::mergeEvalJson({shards[2], shards[0], shards[1]});
+  CHECK(computedPart(merged.json) == computedPart(full));
+
+  const std::vector<rules::GameState> all = cli::parsePositions(
+      readFile(GHOSTBALL_TEST_DATA_DIR "/runout_positions.txt"), "runout_positions.txt");
+  REQUIRE(all.size() >= 5);
+  const std::vector<rules::GameState> some(all.begin(), all.begin() + 5);
+  cli::EvalOptions r = quiet("greedy", 5, 1);
+  std::vector<std::string> runouts;
+  for (int k = 0; k < 2; ++k) {
+    r.shard = {k, 2};
+    runouts.push_back(cli::runoutJson(r, cli::evalRunout(r, some)));
+  }
+  r.shard = {};
+  const cli::RunoutResult whole = cli::evalRunout(r, some);
+  const cli::EvalOutput merged_runout = cli::mergeEvalJson(runouts);
+  CHECK(computedPart(merged_runout.json) == computedPart(cli::runoutJson(r, whole)));
+  CHECK(withoutClocksText(merged_runout.lost_positions) == withoutClocksText(whole.lost_positions));
+}
+
+TEST_CASE("eval merge refuses shards that are not one whole run", "[eval]") {
+  cli::EvalOptions o = quiet("greedy", 4, 1);
+  std::vector<std::string> shards;
+  for (int k = 0; k < 2; ++k) {
+    o.shard = {k, 2};
+    shards.push_back(cli::offBreakJson(o, cli::evalOffBreak(o), "offbreak"));
+  }
+  o.seed = 12;
+  const std::string other_seed = cli::offBreakJson(o, cli::evalOffBreak(o), "offbreak");
+  const auto refused = [](const std::vector<std::string>& texts, const std::string& message) {
+    try {
+      cli::mergeEvalJson(texts);
+    } catch (const std::invalid_argument& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(message) != std::string::npos);
+      return;
+    }
+    FAIL("merged: " << message);
+  };
+  refused({shards[0]}, "shards missing: 1/2");
+  refused({shards[0], shards[0]}, "given twice");
+  refused({shards[0], other_seed}, "different runs");
+  CHECK_NOTHROW(cli::mergeEvalJson(shards));
+  CHECK_THROWS_AS(cli::parseShard("3/3"), std::invalid_argument);
+  CHECK_THROWS_AS(cli::parseShard("1"), std::invalid_argument);
+  CHECK(cli::shardGames(7, cli::parseShard("1/3")) == std::vector<int>{1, 4});
+}
+
+TEST_CASE("match --paired plays each rack twice, each player breaking it once", "[eval]") {
+  // greedy ignores its seed, so greedy against greedy on the same rack and noise stream is the
+  // same game whoever of the two breaks: the pair's games are identical; unpaired they are not.
+  cli::EvalOptions o = quiet("", 8, 2);
+  o.paired = true;
+  const nlohmann::json paired =
+      computedPart(cli::matchJson(o, cli::evalMatch(o, "greedy", "greedy")))["per_game"];
+  o.paired = false;
+  const nlohmann::json unpaired =
+      computedPart(cli::matchJson(o, cli::evalMatch(o, "greedy", "greedy")))["per_game"];
+  int unpaired_differ = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    nlohmann::json first = paired[2 * k], second = paired[2 * k + 1];
+    first.erase("game");
+    second.erase("game");
+    CHECK(first == second);
+    nlohmann::json u0 = unpaired[2 * k], u1 = unpaired[2 * k + 1];
+    u0.erase("game");
+    u1.erase("game");
+    if (u0 != u1) ++unpaired_differ;
+  }
+  CHECK(unpaired_differ > 0);
+}
 
 TEST_CASE("eval results are identical for --jobs 1 and 2 with the same seed", "[eval]") {
   const cli::OffBreakResult a = cli::evalOffBreak(quiet("greedy", 12, 1));

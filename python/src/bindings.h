@@ -17,6 +17,7 @@ void bindSimulate(py::module_& m);  // Noise, simulate, simulate_many, events
 void bindGame(py::module_& m);      // GameState, Shot, execute_shot
 void bindPlayers(py::module_& m);   // Player (random, greedy, jpool): decide and plan
 void bindAnalysis(py::module_& m);  // trajectory, pixel_rating
+void bindEval(py::module_& m);      // eval_command, eval_merge: the CLI's eval in process
 
 // A shot's five parameters (a, b in mm; theta, phi in degrees; v in m/s) from a sequence of five
 // numbers or from an object with attributes a, b, theta, phi and v. TypeError otherwise.

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_ghostball, m) {
   ghostball::python::bindGame(m);
   ghostball::python::bindPlayers(m);
   ghostball::python::bindAnalysis(m);
+  ghostball::python::bindEval(m);
 }
