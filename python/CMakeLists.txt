@@ -76,7 +76,7 @@ add_test(NAME "python: pytest of the ghostball package (engine, simulate_many, r
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("python: pytest of the ghostball package (engine, simulate_many, referee)"
   PROPERTIES ENVIRONMENT
-  "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GHOSTBALL_FIXTURES=${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz;GHOSTBALL_SERVER_EXE=$<TARGET_FILE:ghostball-server>;GHOSTBALL_AGENT_EXE=$<TARGET_FILE:ghostball-agent>"
+  "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GHOSTBALL_FIXTURES=${GHOSTBALL_ROOT}/../shared/fixtures/fastfiz;GHOSTBALL_SERVER_EXE=$<TARGET_FILE:ghostball-server>;GHOSTBALL_AGENT_EXE=$<TARGET_FILE:ghostball-agent>;GHOSTBALL_CLI_EXE=$<TARGET_FILE:ghostball>"
   LABELS python)
 
 # Installed where Debian's /usr/bin/python3 finds system packages (with the .deb's prefix /usr:

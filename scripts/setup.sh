@@ -12,6 +12,8 @@ packages=(
   zlib1g-dev  # reads the gzip-compressed FastFiz oracle fixture (conform, bench)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python package (python/)
   python3-matplotlib python3-setuptools python3-venv python3-pip dpkg-dev  # its examples, pip, cpack
+  python3-distributed python3-optuna python3-tqdm  # eval on Dask, tuning (docs/scaling.md)
+  python3-scipy  # the SPRT test's independent maximum-likelihood computation
 )
 # Debian's npm (and its nodejs) unless a Node.js with npm is already installed: a NodeSource
 # nodejs package ships its own npm and conflicts with Debian's.
