@@ -131,7 +131,7 @@ def _task_args(params_a, params_b, pairs, seed, noise, game, player, extra):
 
 def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="eight",
              seed=1, pairs_per_task=2, max_pairs=1000, player="jpool", extra=(), progress=True,
-             on_update=None):
+             on_update=None, override=None):
     """Plays paired tasks on the cluster until the test decides or max_pairs; the record
     {'verdict', 'llr', 'bounds', 'pentanomial', 'pairs', 'games', 'elo', 'elo_ci95', 'path'}.
     Task t plays `pairs_per_task` pairs on seed (seed, t); as many tasks as the cluster has
@@ -141,6 +141,9 @@ def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="e
     from ghostball.dist import play_shard, read_files, workers_of
 
     files = read_files(["--params", params_a, "--params-b", params_b])
+    if override:
+        # Both players get the same overrides (e.g. untimed decisions on a loaded machine).
+        files = {name: json.dumps({**json.loads(text), **override}) for name, text in files.items()}
     lower, upper = bounds(alpha, beta)
     counts = [0] * 5
     path = [(0, 0.0)]
@@ -199,7 +202,8 @@ def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="e
             "elo0": elo0, "elo1": elo1, "alpha": alpha, "beta": beta,
             "pentanomial": counts, "pairs": sum(counts), "games": 2 * sum(counts),
             "elo": elo, "elo_ci95": list(ci), "path": path,
-            "a": params_a, "b": params_b, "noise": noise, "game": game, "seed": seed}
+            "a": params_a, "b": params_b, "noise": noise, "game": game, "seed": seed,
+            "override": override or {}}
 
 
 def plot_llr(record, png):
@@ -239,6 +243,9 @@ def main(argv=None):
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--pairs-per-task", type=int, default=2)
     parser.add_argument("--max-pairs", type=int, default=1000, help="the game cap, in pairs")
+    parser.add_argument("--override", default=None,
+                        help="JSON of parameters both players play with, e.g. "
+                             "'{\"unlimited_shot_seconds\": 60}' (decisions untimed)")
     parser.add_argument("--cluster", default="local")
     parser.add_argument("--json", default=None, help="write the record here")
     parser.add_argument("--plot", default="sprt_llr.png", help="the LLR path as PNG")
@@ -248,7 +255,8 @@ def main(argv=None):
 
     with cluster_client(o.cluster) as client:
         record = run_sprt(client, o.a, o.b, o.elo0, o.elo1, o.alpha, o.beta, o.noise, o.game,
-                          o.seed, o.pairs_per_task, o.max_pairs, progress=not o.no_progress)
+                          o.seed, o.pairs_per_task, o.max_pairs, progress=not o.no_progress,
+                          override=json.loads(o.override) if o.override else None)
     lo, hi = record["elo_ci95"]
     print(f"SPRT({o.elo0}, {o.elo1}) alpha {o.alpha} beta {o.beta}: {record['verdict']}")
     print(f"LLR {record['llr']:.3f} (bounds {record['bounds'][0]:.3f}, {record['bounds'][1]:.3f})")

@@ -108,9 +108,11 @@ def make_sampler(name, seed):
 
 def tune(client, space, objective="offbreak", noise=1.0, trials=20, games=40, steps=4,
          storage=None, study_name="ghostball", sampler="tpe", seed=1, sampler_seed=1,
-         game="eight", base=None, progress=True, chunks_per_step=None):
+         game="eight", base=None, progress=True, chunks_per_step=None, override=None):
     """Runs (or continues) the study; the optuna Study. `base`: the params dict the searched
-    values overlay (default: jpool's built-in parameters)."""
+    values overlay (default: jpool's built-in parameters). `override`: parameters played with
+    but not tuned nor written (e.g. a long unlimited_shot_seconds, so that on a loaded machine
+    no decision is cut by its deadline and the games depend on the parameters alone)."""
     import optuna
 
     from ghostball.dist import play_shards, workers_of
@@ -131,7 +133,7 @@ def tune(client, space, objective="offbreak", noise=1.0, trials=20, games=40, st
 
     def run_trial(trial):
         values = suggest(trial, space)
-        params = full_params(base, values)
+        params = full_params(full_params(base, values), override or {})
         # The files travel with the tasks by these names; nothing is written to disk.
         trial_file, base_file = f"trial-{trial.number}.json", "base.json"
         files = {trial_file: json.dumps(params, indent=2, sort_keys=True), base_file: base_text}
@@ -255,6 +257,9 @@ def main(argv=None):
     parser.add_argument("--game", choices=["eight", "nine"], default="eight")
     parser.add_argument("--base", default=None,
                         help="params file the tuned values overlay (default: jpool's built-in)")
+    parser.add_argument("--override", default=None,
+                        help="JSON of parameters played with but neither tuned nor written, e.g. "
+                             "'{\"unlimited_shot_seconds\": 60}' (decisions untimed)")
     parser.add_argument("--cluster", default="local")
     parser.add_argument("--storage", default=None, help="e.g. sqlite:///tune.db (resumable)")
     parser.add_argument("--study-name", default="ghostball")
@@ -277,7 +282,7 @@ def main(argv=None):
     with cluster_client(o.cluster) as client:
         study = tune(client, space, o.objective, o.noise, o.trials, o.games, o.steps, o.storage,
                      o.study_name, o.sampler, o.seed, o.sampler_seed, o.game, base,
-                     not o.no_progress)
+                     not o.no_progress, override=json.loads(o.override) if o.override else None)
     states = [t.state.name for t in study.trials]
     best = study.best_trial
     write_best(study, base, o.out)

@@ -18,9 +18,11 @@ CLI = os.environ.get("GHOSTBALL_CLI_EXE")
 needs_cli = pytest.mark.skipif(CLI is None, reason="GHOSTBALL_CLI_EXE: the ghostball executable")
 
 # jpool made cheap for the tests (a few samples, few variants): the same code, less thinking.
+# Its choices depend on the wall clock only when a decision reaches its deadline (the anytime
+# search stops there); a generous per-shot budget keeps that from happening on a loaded machine.
 FAST_JPOOL = {"samples_total": 24, "max_candidates": 3, "max_variants": 8,
               "samples_first_round": 4, "safety_variants": 2, "sweep_variants": 2,
-              "placements": 2, "position_targets": 0}
+              "placements": 2, "position_targets": 0, "unlimited_shot_seconds": 60}
 
 
 def measured_removed(text):
