@@ -28,6 +28,7 @@ import argparse
 import json
 import math
 import sys
+import time
 
 # A pair's score for A (points out of 2, halved): the pentanomial outcomes.
 PAIR_SCORES = (0.0, 0.25, 0.5, 0.75, 1.0)
@@ -131,7 +132,7 @@ def _task_args(params_a, params_b, pairs, seed, noise, game, player, extra):
 
 def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="eight",
              seed=1, pairs_per_task=2, max_pairs=1000, player="jpool", extra=(), progress=True,
-             on_update=None, override=None):
+             on_update=None, override=None, max_seconds=None):
     """Plays paired tasks on the cluster until the test decides or max_pairs; the record
     {'verdict', 'llr', 'bounds', 'pentanomial', 'pairs', 'games', 'elo', 'elo_ci95', 'path'}.
     Task t plays `pairs_per_task` pairs on seed (seed, t); as many tasks as the cluster has
@@ -140,6 +141,7 @@ def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="e
 
     from ghostball.dist import play_shard, read_files, workers_of
 
+    started = time.monotonic()
     files = read_files(["--params", params_a, "--params-b", params_b])
     if override:
         # Both players get the same overrides (e.g. untimed decisions on a loaded machine).
@@ -190,6 +192,8 @@ def run_sprt(client, params_a, params_b, elo0, elo1, alpha, beta, noise, game="e
                 verdict = "H0 accepted"
             elif processed >= max_tasks:
                 verdict = "inconclusive (game cap)"
+            elif max_seconds is not None and time.monotonic() - started >= max_seconds:
+                verdict = "inconclusive (time cap)"
         if verdict is not None:
             for f in list(futures.futures):
                 f.cancel()
@@ -246,6 +250,7 @@ def main(argv=None):
     parser.add_argument("--override", default=None,
                         help="JSON of parameters both players play with, e.g. "
                              "'{\"unlimited_shot_seconds\": 60}' (decisions untimed)")
+    parser.add_argument("--max-minutes", type=float, default=None, help="a wall-time cap")
     parser.add_argument("--cluster", default="local")
     parser.add_argument("--json", default=None, help="write the record here")
     parser.add_argument("--plot", default="sprt_llr.png", help="the LLR path as PNG")
@@ -256,7 +261,8 @@ def main(argv=None):
     with cluster_client(o.cluster) as client:
         record = run_sprt(client, o.a, o.b, o.elo0, o.elo1, o.alpha, o.beta, o.noise, o.game,
                           o.seed, o.pairs_per_task, o.max_pairs, progress=not o.no_progress,
-                          override=json.loads(o.override) if o.override else None)
+                          override=json.loads(o.override) if o.override else None,
+                          max_seconds=60 * o.max_minutes if o.max_minutes else None)
     lo, hi = record["elo_ci95"]
     print(f"SPRT({o.elo0}, {o.elo1}) alpha {o.alpha} beta {o.beta}: {record['verdict']}")
     print(f"LLR {record['llr']:.3f} (bounds {record['bounds'][0]:.3f}, {record['bounds'][1]:.3f})")
