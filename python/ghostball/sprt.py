@@ -45,7 +45,7 @@ def score_elo(score):
         return -math.inf
     if score >= 1.0:
         return math.inf
-    return -400.0 * math.log10(1.0 / score - 1.0)
+    return 0.0 - 400.0 * math.log10(1.0 / score - 1.0)  # 0.0 -: no "-0.0" at an even score
 
 
 def regularized(counts, epsilon=1e-3):
