@@ -114,7 +114,12 @@ struct SideTally {
   int visits = 0;            // maximal runs of consecutive shot turns
   int decisions = 0;         // decision turns
   int fouls = 0;
-  int balls_pocketed = 0;             // object balls dropped on its shot turns
+  int balls_pocketed = 0;  // object balls dropped on its shot turns
+  // 8-ball safeties: shot turns after the break that call nothing (thesis §4.4.3), and what
+  // followed: the opponent's next shot turn missed (lost the turn) or potted (kept it).
+  int safeties = 0;
+  int safeties_opponent_missed = 0;
+  int safeties_opponent_potted = 0;
   std::vector<double> think_s;        // s, wall time of each decide()
   int loss_causes[kLossCauses] = {};  // lost shot turns by LossCause
   TurnLoss first_loss = TurnLoss::kNone;
@@ -187,6 +192,9 @@ struct MatchSide {
   int breaks = 0;
   int shots = 0, kept = 0, fouls = 0, time_losses = 0, bad_params = 0;
   int loss_causes[kLossCauses] = {};
+  // Its 8-ball safeties (SideTally), and how many of them were in games it went on to win.
+  int safeties = 0, safeties_opponent_missed = 0, safeties_opponent_potted = 0;
+  int safeties_in_won_games = 0;
   TimeStats think;
 };
 struct MatchResult {

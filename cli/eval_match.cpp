@@ -52,6 +52,10 @@ MatchResult summarizeMatch(const std::string& a, const std::string& b,
       m.shots += g.side[s].shots;
       m.kept += g.side[s].kept;
       m.fouls += g.side[s].fouls;
+      m.safeties += g.side[s].safeties;
+      m.safeties_opponent_missed += g.side[s].safeties_opponent_missed;
+      m.safeties_opponent_potted += g.side[s].safeties_opponent_potted;
+      if (g.result.winner == s) m.safeties_in_won_games += g.side[s].safeties;
       m.bad_params += g.result.bad_params[s];
       addCauses(m.loss_causes, g.side[s].loss_causes);
       think[who(s)].insert(think[who(s)].end(), g.side[s].think_s.begin(), g.side[s].think_s.end());
@@ -82,6 +86,14 @@ void printMatch(std::ostream& os, const EvalOptions& o, const MatchResult& r) {
     os << "  " << std::left << std::setw(22) << "shot success"
        << withCi(agent::Proportion{m.kept, m.shots}) << "\n";
     os << "  " << std::left << std::setw(22) << "fouls" << m.fouls << "\n";
+    if (o.game == "eight") {
+      os << "  " << std::left << std::setw(22) << "safeties" << m.safeties
+         << "; the opponent then missed "
+         << withCi(agent::Proportion{m.safeties_opponent_missed,
+                                     m.safeties_opponent_missed + m.safeties_opponent_potted})
+         << ", potted " << m.safeties_opponent_potted << "; in games won "
+         << withCi(agent::Proportion{m.safeties_in_won_games, m.safeties}) << "\n";
+    }
     os << "  " << std::left << std::setw(22) << "games lost on time" << m.time_losses << "\n";
     os << "  " << std::left << std::setw(22) << "bad params" << m.bad_params << "\n";
     os << "  " << std::left << std::setw(22) << "decision time" << timeLine(m.think) << "\n";
@@ -108,6 +120,11 @@ std::string matchJson(const EvalOptions& o, const MatchResult& r) {
                             {"shots", m.shots},
                             {"kept", m.kept},
                             {"fouls", m.fouls},
+                            {"safeties",
+                             {{"played", m.safeties},
+                              {"opponent_missed", m.safeties_opponent_missed},
+                              {"opponent_potted", m.safeties_opponent_potted},
+                              {"in_games_won", m.safeties_in_won_games}}},
                             {"time_losses", m.time_losses},
                             {"bad_params", m.bad_params},
                             {"decision_time", timeJson(m.think)},

@@ -133,6 +133,9 @@ json tallyJson(const GameTally& g) {
                      {"decisions", s.decisions},
                      {"fouls", s.fouls},
                      {"balls_pocketed", s.balls_pocketed},
+                     {"safeties", s.safeties},
+                     {"safeties_opponent_missed", s.safeties_opponent_missed},
+                     {"safeties_opponent_potted", s.safeties_opponent_potted},
                      {"loss_causes", s.loss_causes},
                      {"first_loss", turnLossName(s.first_loss)},
                      {"ran_out", s.ran_out},
@@ -169,6 +172,9 @@ GameTally tallyFromJson(const json& j) {
     s.decisions = js.at("decisions").get<int>();
     s.fouls = js.at("fouls").get<int>();
     s.balls_pocketed = js.at("balls_pocketed").get<int>();
+    s.safeties = js.at("safeties").get<int>();
+    s.safeties_opponent_missed = js.at("safeties_opponent_missed").get<int>();
+    s.safeties_opponent_potted = js.at("safeties_opponent_potted").get<int>();
     for (int c = 0; c < kLossCauses; ++c) s.loss_causes[c] = js.at("loss_causes").at(c).get<int>();
     s.first_loss =
         TurnLoss(nameIndex(loss_names, js.at("first_loss").get<std::string>(), "turn loss"));

@@ -283,6 +283,8 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
   // The state the side's previous shot of this visit was decided on (formatted only if lost).
   std::optional<rules::GameState> visit_previous[2];
   int shot_number[2] = {0, 0};
+  // A side whose safety passed the turn, until the opponent's next shot turn answers it.
+  bool safety_to_answer[2] = {false, false};
   lo.on_shot = [&](const agent::ShotRecord& r) {
     SideTally& s = t.side[r.shooter];
     s.think_s.push_back(r.think_seconds);
@@ -291,6 +293,16 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
       return true;
     }
     ++s.shots;
+    if (const int other = 1 - r.shooter; safety_to_answer[other]) {
+      safety_to_answer[other] = false;
+      ++(r.kept_turn ? t.side[other].safeties_opponent_potted
+                     : t.side[other].safeties_opponent_missed);
+    }
+    if (lo.game == rules::GameType::kEightBall && r.turn_type != rules::TurnType::kBreak &&
+        r.decided.ball == physics::kUnknownBall) {
+      ++s.safeties;
+      safety_to_answer[r.shooter] = !r.kept_turn;
+    }
     ++shot_number[r.shooter];
     if (last_shooter != r.shooter) {
       ++s.visits;

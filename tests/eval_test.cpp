@@ -251,6 +251,33 @@ TEST_CASE("eval results are identical for --jobs 1 and 2 with the same seed", "[
   CHECK(cli::evalOffBreak(other).shots != a.shots);
 }
 
+TEST_CASE("match counts 8-ball safeties and what the opponent's next shot made of them", "[eval]") {
+  // greedy calls nothing when no straight-in shot drops (a safety); random almost never pots,
+  // greedy often does, so the same safeties are answered by misses against random and by pots
+  // against greedy.
+  const auto potted_share = [](const cli::MatchSide& m) {
+    const int answered = m.safeties_opponent_missed + m.safeties_opponent_potted;
+    REQUIRE(answered > 0);
+    return static_cast<double>(m.safeties_opponent_potted) / answered;
+  };
+  const cli::MatchResult vs_random = cli::evalMatch(quiet("", 12, 2), "greedy", "random");
+  const cli::MatchResult vs_greedy = cli::evalMatch(quiet("", 12, 2), "greedy", "greedy");
+  for (const cli::MatchResult* r : {&vs_random, &vs_greedy}) {
+    const cli::MatchSide& g = r->side[0];
+    CHECK(g.safeties > 0);
+    // Every safety that passed the turn is answered, except at most one per game (the last).
+    CHECK(g.safeties_opponent_missed + g.safeties_opponent_potted <= g.safeties);
+    CHECK(g.safeties_opponent_missed + g.safeties_opponent_potted >= g.safeties - r->games);
+    CHECK(g.safeties_in_won_games <= g.safeties);
+  }
+  CHECK(potted_share(vs_random.side[0]) < 0.1);
+  CHECK(potted_share(vs_greedy.side[0]) > potted_share(vs_random.side[0]));
+  // 9-ball calls nothing on any shot: no shot of it is counted a safety.
+  cli::EvalOptions nine = quiet("", 6, 2);
+  nine.game = "nine";
+  CHECK(cli::evalMatch(nine, "greedy", "random").side[0].safeties == 0);
+}
+
 TEST_CASE("offbreak with the conceder as breaker: no wins, every game lost by concession",
           "[eval]") {
   const cli::OffBreakResult r = cli::evalOffBreak(quiet("conceder", 6, 2));
