@@ -75,6 +75,9 @@ struct PlayerOptions {
   std::string params_file;  // JSON file of tunables (jpool: agent/planner's parameter struct); "" =
                             // defaults
   int threads = 1;  // worker threads for planning; the same seed and threads give the same shot
+  // When set, the file's content, handed over by a caller that has it but not the file (a Dask
+  // worker): read instead of params_file, which then only names it in messages.
+  std::string params_text;
 };
 
 // The names makePlayer accepts: "conceder", "random", "greedy", "jpool" (agent/planner/).

@@ -13,10 +13,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
-#include "agent/planner/jpool_player.h"
-#include "agent/planner/params.h"
 #include "agent/players.h"
 #include "cli/eval.h"
 #include "physics/seed_mix.h"
@@ -195,19 +191,8 @@ std::unique_ptr<agent::Player> buildPlayer(const std::string& name, std::uint64_
   const bool b_own = side == 1 && (!o.params_b_file.empty() || !o.params_b_text.empty());
   const std::string& file = b_own ? o.params_b_file : o.params_file;
   const std::string& text = b_own ? o.params_b_text : o.params_text;
-  if (name == "jpool" && !text.empty()) {
-    // The same parameters makePlayer would read from `file` (paramsFromJson is loadParams' parser).
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument(file + ": not JSON (" + e.what() + ")");
-    }
-    return std::make_unique<agent::planner::JPoolPlayer>(agent::planner::paramsFromJson(j, file),
-                                                         std::max(1, o.threads), seed);
-  }
-  // The conceder and the baselines take no options; the planners read the params file / threads.
-  auto p = agent::makePlayer(name, seed, agent::PlayerOptions{file, o.threads});
+  // The conceder and the baselines take no options; the planners read the params / threads.
+  auto p = agent::makePlayer(name, seed, agent::PlayerOptions{file, o.threads, text});
   if (!p) {
     std::string names;
     for (const std::string& n : agent::playerNames()) names += (names.empty() ? "" : ", ") + n;

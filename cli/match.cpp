@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -15,6 +14,7 @@
 #include <fstream>
 #include <future>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +26,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "cli/child_process.h"
+#include "cli/eval.h"
 #include "protocol/admin_token.h"
 #include "protocol/client_connection.h"
 #include "protocol/display_text.h"
@@ -188,28 +189,25 @@ struct GameLine {
   std::optional<SteadyClock::time_point> finished;       // its game_ended notice
 };
 
-// How long one agent thought: the think_ms of each accepted submission (its own clock, the
-// decision's wall time), for the median and the total.
-struct ThinkTimes {
-  std::vector<double> ms;
-};
-
-void printThinkTimes(const std::string names[2], std::map<std::string, ThinkTimes> times) {
+// How long each agent thought: the think_ms of its accepted submissions (its own clock, the
+// decision's wall time), by agent name, summarised as eval's decision times are.
+void printThinkTimes(const std::string names[2],
+                     const std::map<std::string, std::vector<double>>& think_ms) {
   std::printf("\nthinking (each decision's wall time, as the agent measured it):\n");
   std::printf("%-20s %9s %11s %11s %11s\n", "agent", "decisions", "median", "max", "total");
   for (int k = 0; k < 2; ++k) {
-    std::vector<double>& ms = times[names[k]].ms;
-    if (ms.empty()) {
+    const auto it = think_ms.find(names[k]);
+    std::vector<double> seconds;
+    if (it != think_ms.end())
+      for (const double ms : it->second) seconds.push_back(ms / 1000.0);
+    if (seconds.empty()) {
       std::printf("%-20s %9d %11s %11s %11s\n", names[k].c_str(), 0, "-", "-", "-");
       continue;
     }
-    std::sort(ms.begin(), ms.end());
-    const std::size_t n = ms.size();
-    const double median = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-    double total = 0.0;
-    for (const double t : ms) total += t;
-    std::printf("%-20s %9zu %9.3f s %9.3f s %9.1f s\n", names[k].c_str(), n, median / 1000.0,
-                ms.back() / 1000.0, total / 1000.0);
+    const double total = std::accumulate(seconds.begin(), seconds.end(), 0.0);
+    const TimeStats t = timeStats(std::move(seconds));
+    std::printf("%-20s %9zu %9.3f s %9.3f s %9.1f s\n", names[k].c_str(), t.count, t.median, t.max,
+                total);
   }
 }
 
@@ -315,7 +313,7 @@ int runMatch(const MatchOptions& o) {
 
     // Wait until both agents have registered (create_match names registered agents).
     std::map<std::int64_t, GameLine> games;
-    std::map<std::string, ThinkTimes> think;  // by agent name
+    std::map<std::string, std::vector<double>> think;  // ms, by agent name
     int registered = 0;
     const auto pump = [&](int timeout_ms) -> std::optional<std::string> {
       std::vector<pollfd> fds;
@@ -334,7 +332,7 @@ int runMatch(const MatchOptions& o) {
           if (kind == "submitted" && ev["status"] == "accepted") {
             auto& g = games[std::atoll(ev["game_id"].c_str())];
             ++g.shots;
-            think[children[k].label].ms.push_back(std::atof(ev["think_ms"].c_str()));
+            think[children[k].label].push_back(std::atof(ev["think_ms"].c_str()));
           }
           if (kind == "game_ended") {
             auto& g = games[std::atoll(ev["game_id"].c_str())];

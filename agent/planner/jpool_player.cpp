@@ -503,7 +503,11 @@ rules::GameShot JPoolPlayer::decide(const rules::GameState& state, const physics
 
 std::unique_ptr<Player> makeJPoolPlayer(std::uint64_t seed, const PlayerOptions& options) {
   PlannerParams params;
-  if (!options.params_file.empty()) params = loadParams(options.params_file);
+  if (!options.params_text.empty())
+    params = paramsFromText(options.params_text,
+                            options.params_file.empty() ? "params" : options.params_file);
+  else if (!options.params_file.empty())
+    params = loadParams(options.params_file);
   return std::make_unique<JPoolPlayer>(std::move(params), std::max(1, options.threads), seed);
 }
 

@@ -157,18 +157,22 @@ PlannerParams paramsFromJson(const nlohmann::json& j, const std::string& source)
   return p;
 }
 
+PlannerParams paramsFromText(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(source, std::string("not valid JSON: ") + e.what());
+  }
+  return paramsFromJson(j, source);
+}
+
 PlannerParams loadParams(const std::string& path) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot open the parameter file");
   std::stringstream text;
   text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(path, std::string("not valid JSON: ") + e.what());
-  }
-  return paramsFromJson(j, path);
+  return paramsFromText(text.str(), path);
 }
 
 }  // namespace ghostball::agent::planner

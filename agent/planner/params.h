@@ -106,6 +106,8 @@ PlannerParams nineBallParams(const PlannerParams& p);
 nlohmann::json paramsToJson(const PlannerParams& p);
 // Throws std::invalid_argument naming `source` and the offending key.
 PlannerParams paramsFromJson(const nlohmann::json& j, const std::string& source = "params");
+// Parses a parameter file's content; throws as paramsFromJson, or for text that is not JSON.
+PlannerParams paramsFromText(const std::string& text, const std::string& source);
 // Reads a JSON file; throws std::invalid_argument naming the file (unreadable, not JSON, bad key).
 PlannerParams loadParams(const std::string& path);
 

@@ -45,14 +45,11 @@ void bindEval(py::module_& m) {
           }() + ": " + e.what());
         }
         std::optional<cli::EvalOutput> out;
-        {
-          py::gil_scoped_release release;
-          try {
-            out = cli::evalOutput(*cli, files);
-          } catch (const std::invalid_argument& e) {
-            py::gil_scoped_acquire acquire;
-            throw py::value_error(e.what());
-          }
+        try {
+          py::gil_scoped_release release;  // taken back as the scope unwinds, before the catch
+          out = cli::evalOutput(*cli, files);
+        } catch (const std::invalid_argument& e) {
+          throw py::value_error(e.what());
         }
         if (!out) {
           throw py::value_error(
