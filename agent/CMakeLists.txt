@@ -31,6 +31,7 @@ add_library(ghostball_agent
   planner/safety.cpp
   planner/placement.cpp
   planner/selection.cpp
+  planner/lookahead.cpp
   planner/time_budget.cpp
   planner/break_choice.cpp
   planner/jpool_player.cpp

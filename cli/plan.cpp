@@ -38,6 +38,7 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
                    {"position_variants", plan.position_variants},
                    {"position", plan.position},
                    {"total_samples", plan.total_samples},
+                   {"lookahead_outcomes", plan.lookahead_outcomes},
                    {"deadline_hit", plan.deadline_hit},
                    {"seconds", plan.seconds}};
   rules::GameState after = state;

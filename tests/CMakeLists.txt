@@ -32,6 +32,7 @@ add_executable(ghostball_tests
   agent_inverse_test.cpp
   agent_zones_test.cpp
   agent_planner_test.cpp
+  agent_lookahead_test.cpp
   names_seeds_test.cpp
   retry_policy_test.cpp
   match_engine_test.cpp

@@ -7,6 +7,7 @@
 #include "agent/break/stored_break.h"
 #include "agent/planner/aiming.h"
 #include "agent/planner/break_choice.h"
+#include "agent/planner/lookahead.h"
 #include "agent/planner/placement.h"
 #include "agent/planner/position_speed.h"
 #include "agent/planner/safety.h"
@@ -486,8 +487,12 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     f.repaired = p.repaired;
     return f;
   }
-  const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
-                                                  scratch_, seed, deadline);
+  Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_, scratch_,
+                                            seed, deadline);
+  const Lookahead deeper =
+      lookAhead(variants, placed, sel, P, noise, pool_, scratch_, seed, deadline);
+  if (deeper.best >= 0) sel.best = deeper.best;
+  p.lookahead_outcomes = deeper.outcomes;
   const Variant& best = variants[static_cast<std::size_t>(sel.best)];
   takeSelection(p, variants, sel);
   p.kind = best.safety ? "safety" : "pot";

@@ -45,6 +45,7 @@ struct Plan {
   int position_variants = 0;  // variants whose V0 stops the cue ball in a crossing zone
   bool position = false;      // the chosen shot is one of them
   long total_samples = 0;
+  int lookahead_outcomes = 0;  // outcomes searched at depth 2 (lookahead.h); 0: depth 1 only
   bool deadline_hit = false;
   double seconds = 0.0;  // wall time of the decision
   // Every variant of the selection that chose `shot`, in the selection's order (empty for the

@@ -45,6 +45,15 @@ void forEachField(PlannerParams& p, F&& f) {
   f("safety_variants", p.safety_variants);
   f("sweep_below", p.sweep_below);
   f("sweep_variants", p.sweep_variants);
+  f("common_noise", p.common_noise);
+  f("lookahead_finalists", p.lookahead_finalists);
+  f("lookahead_outcomes", p.lookahead_outcomes);
+  f("lookahead_candidates", p.lookahead_candidates);
+  f("lookahead_speeds", p.lookahead_speeds);
+  f("lookahead_samples", p.lookahead_samples);
+  f("lookahead_max_balls", p.lookahead_max_balls);
+  f("lambda_next", p.lambda_next);
+  f("lambda_opponent", p.lambda_opponent);
   f("placements", p.placements);
   f("keep_shooting_min", p.keep_shooting_min);
   f("push_out_play_min", p.push_out_play_min);
@@ -100,6 +109,10 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.safety_variants >= 0, "safety_variants", "must not be negative");
   need(p.sweep_below >= 0, "sweep_below", "must not be negative");
   need(p.sweep_variants >= 0, "sweep_variants", "must not be negative");
+  need(p.lookahead_finalists >= 0, "lookahead_finalists", "must not be negative");
+  need(p.lookahead_outcomes >= 1, "lookahead_outcomes", "must be at least 1");
+  need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
+  need(p.lookahead_samples >= 1, "lookahead_samples", "must be at least 1");
   need(p.placements >= 1, "placements", "must be at least 1");
   need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");

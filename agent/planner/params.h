@@ -66,6 +66,26 @@ struct PlannerParams {
   int safety_variants = 12;     // safeties entering the first round
   int sweep_below = 4;          // fewer aimed pots than this: also sweep φ for pots (safety.h)
   int sweep_variants = 8;       // sweep pots entering the first round
+  // Common random numbers: sample k of every variant draws the same noise (taskSeed(seed, 0, k)),
+  // so the halving compares variants on the same executions and a difference in their means is
+  // the shots' difference, not the draws'. false: each variant draws its own (taskSeed(seed, j,
+  // k)).
+  bool common_noise = false;
+  // Depth 2 (lookahead.h): the best `lookahead_finalists` variants of the halving (0: off)
+  // re-ranked by their depth-1 mean + lambda_next × the chance of keeping the turn twice −
+  // lambda_opponent × the opponent's chance to pot after a passed turn, from their first
+  // `lookahead_outcomes` samples; each outcome's next shot: the `lookahead_candidates`
+  // easiest aimed at `lookahead_speeds` (m/s), the two widest sampled `lookahead_samples` times.
+  // Only while the shooter has at most `lookahead_max_balls` legal balls (the 8 included; an
+  // open table's are all 15).
+  int lookahead_finalists = 0;
+  int lookahead_outcomes = 8;
+  int lookahead_candidates = 3;
+  std::vector<double> lookahead_speeds{1.8, 2.6};
+  int lookahead_samples = 16;
+  int lookahead_max_balls = 15;
+  double lambda_next = 30.0;
+  double lambda_opponent = 30.0;
 
   // --- Special situations (§4.4) ---
   int placements = 6;               // ball-in-hand spots whose shots enter the selection

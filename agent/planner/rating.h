@@ -16,6 +16,7 @@
 #include "agent/position/pixel_rating.h"
 #include "agent/position/shape_zones.h"
 #include "agent/shots/geometry.h"
+#include "agent/shots/step_tree.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
@@ -32,7 +33,8 @@ struct Scratch {
   physics::EventLog log;
   position::CuePath path;
   position::CrossingZones crossings;
-  position::ShapeZones zones;  // ball-in-hand placement (placement.h)
+  position::ShapeZones zones;      // ball-in-hand placement (placement.h)
+  shots::ShotGenerator generator;  // depth 2's next shots (lookahead.h)
 };
 
 // What happened in one simulated outcome.

@@ -17,6 +17,11 @@ struct Sample {
 
 }  // namespace
 
+std::uint64_t sampleSeed(const PlannerParams& params, std::uint64_t seed, int variant, int k) {
+  const auto stream = params.common_noise ? 0u : static_cast<std::uint64_t>(variant);
+  return taskSeed(seed, stream, static_cast<std::uint64_t>(k));
+}
+
 Selection selectBySuccessiveHalving(const std::vector<Variant>& variants,
                                     const std::vector<rules::GameState>& placed,
                                     const Evaluator& evaluator, const physics::Noise& noise,
@@ -51,8 +56,7 @@ Selection selectBySuccessiveHalving(const std::vector<Variant>& variants,
       const Task task = tasks[static_cast<std::size_t>(t)];
       const Variant& v = variants[static_cast<std::size_t>(task.variant)];
       Scratch& sc = scratch[static_cast<std::size_t>(worker)];
-      sc.rng.seed(taskSeed(seed, static_cast<std::uint64_t>(task.variant),
-                           static_cast<std::uint64_t>(task.k)));
+      sc.rng.seed(sampleSeed(P, seed, task.variant, task.k));
       const physics::ShotParams noisy = noise.applied(v.shot.params, sc.rng);
       const Outcome o =
           evaluator.simulate(placed[static_cast<std::size_t>(v.placement)], v.shot, noisy, sc);

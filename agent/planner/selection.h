@@ -4,7 +4,8 @@
 // better half by mean value survives and the per-variant sample target doubles, until one
 // variant is left with samples_total samples (the thesis's 400) or the deadline passes.
 //
-// Sample k of variant j draws its noise from taskSeed(seed, j, k) and writes only its own slot,
+// Sample k of variant j draws its noise from sampleSeed(params, seed, j, k) (taskSeed(seed, j, k),
+// or taskSeed(seed, 0, k) with common_noise) and writes only its own slot,
 // so the chosen shot depends on (seed, variants) alone — not on the thread count or scheduling —
 // as long as the deadline does not cut a round short (then it is the best mean so far).
 #pragma once
@@ -34,6 +35,9 @@ struct Selection {
   long total_samples = 0;
   bool deadline_hit = false;
 };
+
+// The seed of sample k of variant `variant` (see common_noise in params.h).
+std::uint64_t sampleSeed(const PlannerParams& params, std::uint64_t seed, int variant, int k);
 
 // placed[v.placement] is the state each variant is sampled from.
 Selection selectBySuccessiveHalving(const std::vector<Variant>& variants,

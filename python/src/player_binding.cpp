@@ -74,6 +74,7 @@ class PyPlayer {
     d["variants"] = p.variants;
     d["candidates"] = p.candidates;
     d["total_samples"] = p.total_samples;
+    d["lookahead_outcomes"] = p.lookahead_outcomes;
     d["position"] = p.position;
     d["deadline_hit"] = p.deadline_hit;
     d["seconds"] = p.seconds;

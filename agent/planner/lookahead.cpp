@@ -1,0 +1,166 @@
+#include "agent/planner/lookahead.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "rules/game.h"
+
+namespace ghostball::agent::planner {
+namespace {
+
+constexpr std::uint64_t kLookaheadSalt = 0x6465707468327ull;  // "depth2"
+constexpr int kSampledNextShots = 2;                          // aimed next shots sampled
+
+bool expired(std::chrono::steady_clock::time_point deadline) {
+  return std::chrono::steady_clock::now() >= deadline;
+}
+
+}  // namespace
+
+double nextShotChance(const rules::GameState& next, const PlannerParams& params,
+                      const physics::Noise& noise, Scratch& scratch, std::uint64_t seed) {
+  if (rules::isTerminal(next)) return 1.0;  // reached only by a win: the shooter keeps it
+  if (!rules::isShotRequired(next) || rules::isPositionRequired(next)) return 0.0;
+  const bool eight = next.game_type == rules::GameType::kEightBall;
+  const std::uint32_t targets = targetMask(next);
+  shots::ShotOptions options;
+  options.depth = params.max_object_balls;
+  options.direct = !params.allow_rails;
+  options.pocketable = eight ? targets : objectBallMask(next.table);
+  options.first_hit = targets;
+  options.min_margin_deg = params.min_margin_deg;
+  const std::vector<shots::Shot>& shots = scratch.generator.generate(next.table, options);
+
+  const Evaluator inner(params, next);
+  AimInput in;
+  in.placed = &next;
+  in.evaluator = &inner;
+  in.sigma_phi_deg = noise.sigma.phi;
+  // The widest φ windows are the shots most tolerant of noise: keep the best two aimed.
+  Variant best[kSampledNextShots];
+  int have = 0;
+  const int candidates = std::min<int>(params.lookahead_candidates, static_cast<int>(shots.size()));
+  for (int c = 0; c < candidates; ++c) {
+    for (const double v : params.lookahead_speeds) {
+      const auto aimed =
+          aimCandidate(in, shots[static_cast<std::size_t>(c)], c, 0.0, 0.0, v, scratch);
+      if (!aimed) continue;
+      int slot = have < kSampledNextShots ? have++ : kSampledNextShots;
+      if (slot == kSampledNextShots) {
+        if (!(aimed->window_deg > best[kSampledNextShots - 1].window_deg)) continue;
+        slot = kSampledNextShots - 1;
+      }
+      best[slot] = *aimed;
+      for (; slot > 0 && best[slot].window_deg > best[slot - 1].window_deg; --slot) {
+        std::swap(best[slot], best[slot - 1]);
+      }
+    }
+  }
+  double chance = 0.0;
+  for (int f = 0; f < have; ++f) {
+    int kept = 0;
+    for (int k = 0; k < params.lookahead_samples; ++k) {
+      scratch.rng.seed(
+          taskSeed(seed, static_cast<std::uint64_t>(f), static_cast<std::uint64_t>(k)));
+      const physics::ShotParams noisy = noise.applied(best[f].shot.params, scratch.rng);
+      kept += inner.simulate(next, best[f].shot, noisy, scratch).kept;
+    }
+    chance = std::max(chance, static_cast<double>(kept) / params.lookahead_samples);
+  }
+  return chance;
+}
+
+Lookahead lookAhead(const std::vector<Variant>& variants,
+                    const std::vector<rules::GameState>& placed, const Selection& sel,
+                    const PlannerParams& params, const physics::Noise& noise, WorkerPool& pool,
+                    std::vector<Scratch>& scratch, std::uint64_t seed,
+                    std::chrono::steady_clock::time_point deadline) {
+  Lookahead out;
+  if (params.lookahead_finalists < 2 || params.lookahead_outcomes < 1 || sel.best < 0) return out;
+  const Variant& chosen = variants[static_cast<std::size_t>(sel.best)];
+  if (expired(deadline)) return out;
+  const rules::GameState& from = placed[static_cast<std::size_t>(chosen.placement)];
+  if (std::popcount(targetMask(from)) > params.lookahead_max_balls) return out;
+
+  // The finalists: the variants the halving kept longest (most samples), best mean first.
+  std::vector<int> order;
+  for (int j = 0; j < static_cast<int>(variants.size()); ++j) {
+    if (sel.stats[static_cast<std::size_t>(j)].samples > 0) order.push_back(j);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const VariantStats& x = sel.stats[static_cast<std::size_t>(a)];
+    const VariantStats& y = sel.stats[static_cast<std::size_t>(b)];
+    if (x.samples != y.samples) return x.samples > y.samples;
+    return x.mean > y.mean;
+  });
+  if (static_cast<int>(order.size()) > params.lookahead_finalists) {
+    order.resize(static_cast<std::size_t>(params.lookahead_finalists));
+  }
+  if (order.size() < 2) return out;
+  int outcomes = params.lookahead_outcomes;
+  for (const int j : order) {
+    outcomes = std::min(outcomes, sel.stats[static_cast<std::size_t>(j)].samples);
+  }
+
+  // Each task replays sample k of finalist f (the selection's own noise draw) and searches the
+  // state it leaves, for whoever shoots next; it writes only its own slots, so the result does
+  // not depend on the threads.
+  const int n = static_cast<int>(order.size()) * outcomes;
+  std::vector<double> own(static_cast<std::size_t>(n), 0.0);       // kept: our next chance
+  std::vector<double> opponent(static_cast<std::size_t>(n), 0.0);  // passed: theirs
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  pool.run(n, [&](int t, int worker) {
+    if (expired(deadline)) return;
+    const int j = order[static_cast<std::size_t>(t / outcomes)];
+    const int k = t % outcomes;
+    const Variant& v = variants[static_cast<std::size_t>(j)];
+    Scratch& sc = scratch[static_cast<std::size_t>(worker)];
+    sc.rng.seed(sampleSeed(params, seed, j, k));
+    const physics::ShotParams noisy = noise.applied(v.shot.params, sc.rng);
+    rules::GameState state = placed[static_cast<std::size_t>(v.placement)];
+    physics::TableState post = state.table;
+    const physics::ShotOutcome sim = sc.sim.simulate(post, noisy);
+    const std::uint64_t next_seed = taskSeed(seed ^ kLookaheadSalt, static_cast<std::uint64_t>(j),
+                                             static_cast<std::uint64_t>(k));
+    double& mine = own[static_cast<std::size_t>(t)];
+    double& theirs = opponent[static_cast<std::size_t>(t)];
+    if (!sim.ok()) {
+      theirs = 0.0;  // resubmitted with fresh noise by the server: neither side gains
+    } else {
+      const rules::Verdict verdict = rules::judgeShot(state, v.shot, sim.summary, post);
+      if (verdict.game_over) {
+        mine = verdict.shooter_wins ? 1.0 : 0.0;
+      } else if (verdict.foul) {
+        theirs = 1.0;  // ball in hand: the opponent's next shot is as good as made
+      } else if (rules::applyVerdict(state, verdict, post, nullptr) == rules::RulesError::kNone) {
+        const double c = nextShotChance(state, params, noise, sc, next_seed);
+        (verdict.switch_sides ? theirs : mine) = c;
+      }
+    }
+    done[static_cast<std::size_t>(t)] = 1;
+  });
+  if (std::find(done.begin(), done.end(), 0) != done.end()) return out;  // cut short: depth 1
+
+  out.finalists = order;
+  out.outcomes = n;
+  double best_score = 0.0;
+  for (std::size_t f = 0; f < order.size(); ++f) {
+    double mine = 0.0, theirs = 0.0;
+    for (int k = 0; k < outcomes; ++k) {
+      mine += own[f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k)];
+      theirs += opponent[f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k)];
+    }
+    out.chance.push_back(mine / outcomes);
+    out.opponent_chance.push_back(theirs / outcomes);
+    const double score = sel.stats[static_cast<std::size_t>(order[f])].mean +
+                         params.lambda_next * mine / outcomes -
+                         params.lambda_opponent * theirs / outcomes;
+    if (out.best < 0 || score > best_score) {
+      out.best = order[f];
+      best_score = score;
+    }
+  }
+  return out;
+}
+
+}  // namespace ghostball::agent::planner

@@ -1,0 +1,184 @@
+// Depth 2 (agent/planner/lookahead.h, issue 19 parts 2 and 3): the next-shot chance read off the
+// match's noise, the same choice for any thread count, and a safety chosen by what the opponent
+// can do after it — checked against a real opponent (greedy) playing the positions it leaves.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/planner/jpool_player.h"
+#include "agent/planner/lookahead.h"
+#include "agent/planner/params.h"
+#include "agent/player.h"
+#include "physics/constants.h"
+#include "physics/rng.h"
+#include "physics/simulator.h"
+#include "planner_test_support.h"
+#include "rules/game.h"
+
+using namespace ghostball;
+using agent::Clock;
+using agent::planner::PlannerParams;
+
+namespace {
+
+// The solids player to shoot, with ball 1 and the 8 on the table and the stripes in `stripes`
+// (every other ball pocketed).
+rules::GameState position(
+    physics::Vec2 cue, physics::Vec2 one, physics::Vec2 eight,
+    std::initializer_list<std::pair<physics::BallId, physics::Vec2>> stripes) {
+  rules::GameState s;
+  s.turn_type = rules::TurnType::kNormal;
+  s.open_table = false;
+  s.solids = true;
+  s.table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
+  s.table.setBall(1, physics::BallState::kStationary, one);
+  s.table.setBall(physics::kEightBall, physics::BallState::kStationary, eight);
+  for (physics::BallId id = 2; id <= 15; ++id) {
+    if (id == physics::kEightBall) continue;
+    s.table.setBall(id, physics::BallState::kPocketedSE, {physics::kTableWidth, 0.0});
+  }
+  for (const auto& [id, at] : stripes) s.table.setBall(id, physics::BallState::kStationary, at);
+  return s;
+}
+
+PlannerParams depthTwo() {
+  PlannerParams p = planner_test::fastParams();
+  p.common_noise = true;
+  p.lookahead_finalists = 3;
+  p.lookahead_outcomes = 8;
+  p.unlimited_shot_seconds = 600.0;  // the sample budget ends each search, never a loaded machine
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("depth 2: the next shot's chance is read off the match's noise", "[agent][planner]") {
+  const PlannerParams params = depthTwo();
+  agent::planner::Scratch scratch;
+  // Straight in from a hand's width: made nearly always at E_FastFiz.
+  const rules::GameState easy = position({0.5, 0.5}, {0.25, 0.25}, {0.8, 1.6}, {});
+  const double made =
+      agent::planner::nextShotChance(easy, params, physics::Noise::fastfiz(1.0), scratch, 1);
+  CHECK(made >= 0.9);
+  // A long cut the length of the table: the wider the noise, the lower the chance.
+  const rules::GameState hard = position({0.9, 2.0}, {0.3, 0.5}, {0.8, 1.2}, {});
+  const double calm =
+      agent::planner::nextShotChance(hard, params, physics::Noise::fastfiz(0.25), scratch, 1);
+  const double wild =
+      agent::planner::nextShotChance(hard, params, physics::Noise::fastfiz(4.0), scratch, 1);
+  INFO("calm " << calm << " wild " << wild);
+  CHECK(calm > wild + 0.2);
+  // The game already won: nothing left to miss.
+  rules::GameState won = easy;
+  won.turn_type = rules::TurnType::kWin;
+  CHECK(agent::planner::nextShotChance(won, params, physics::Noise::fastfiz(1.0), scratch, 1) ==
+        1.0);
+}
+
+TEST_CASE("depth 2: the same seed gives the same shot, whatever the thread count",
+          "[agent][planner]") {
+  physics::Rng rng(3);
+  rules::GameState s = rules::rackedState(rules::GameType::kEightBall, rng);
+  rules::GameShot brk;
+  brk.params = {0.0, 0.0, 5.0, 270.0, 6.0};
+  brk.cue_x = 0.5 * physics::kTableWidth;
+  brk.cue_y = physics::kHeadStringY;
+  physics::Simulator sim;
+  rules::executeShot(s, brk, sim, rng);
+  REQUIRE(rules::isShotRequired(s));
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  agent::planner::JPoolPlanner one(depthTwo(), 1, 42);
+  agent::planner::JPoolPlanner two(depthTwo(), 2, 42);
+  const agent::planner::Plan a = one.plan(s, noise, Clock::unlimited());
+  const agent::planner::Plan b = two.plan(s, noise, Clock::unlimited());
+  REQUIRE(a.lookahead_outcomes > 0);
+  CHECK(a.lookahead_outcomes == b.lookahead_outcomes);
+  CHECK(a.shot.params == b.shot.params);
+  CHECK(a.shot.ball == b.shot.ball);
+  // A deadline already passed leaves the depth-1 choice and searches nothing deeper.
+  agent::planner::JPoolPlanner late(depthTwo(), 1, 42);
+  CHECK(late.plan(s, noise, Clock::in(0.0)).lookahead_outcomes == 0);
+}
+
+TEST_CASE("depth 2: of two safeties it plays the one a real opponent pots less after",
+          "[agent][planner]") {
+  // Solids have only ball 1, mid-table; the stripes' 9 and 10 sit near the far corners. Soft
+  // shots at ball 1 pass the turn and leave the cue ball anywhere from near a stripe to far away.
+  const rules::GameState s =
+      position({0.56, 0.5}, {0.56, 1.1}, {0.25, 1.7}, {{9, {0.95, 2.05}}, {10, {0.2, 2.1}}});
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  physics::Simulator sim;
+  // Independent of the planner: greedy answers each noisy execution of a shot, and how often it
+  // then keeps the turn is counted (our foul counts as its success: ball in hand).
+  const auto opponent_success = [&](const rules::GameShot& shot) {
+    physics::Rng rng(77);
+    auto greedy = agent::makePlayer("greedy", 5);
+    int made = 0;
+    constexpr int kTrials = 30;
+    for (int i = 0; i < kTrials; ++i) {
+      rules::GameState t = s;
+      rules::GameShot noisy = shot;
+      noise.apply(noisy.params, rng);
+      const rules::ShotReport r = rules::executeShot(t, noisy, sim, rng);
+      if (!r.simulated() || r.verdict.foul) {
+        ++made;
+        continue;
+      }
+      if (!r.verdict.switch_sides || rules::isTerminal(t)) continue;
+      rules::GameShot answer = greedy->decide(t, noise, Clock::unlimited());
+      noise.apply(answer.params, rng);
+      const rules::ShotReport back = rules::executeShot(t, answer, sim, rng);
+      if (back.simulated() && !back.verdict.switch_sides && !back.verdict.foul) ++made;
+    }
+    return static_cast<double>(made) / kTrials;
+  };
+  // Legal safeties (noiselessly: ball 1 first, no foul, the turn passes), soft and at several
+  // thicknesses.
+  struct Candidate {
+    rules::GameShot shot;
+    double opponent = 0.0;
+  };
+  std::vector<Candidate> safeties;
+  for (const double offset : {-4.0, -2.0, 0.0, 2.0, 4.0}) {
+    for (const double v : {0.9, 1.4, 2.2}) {
+      rules::GameShot shot;
+      shot.params = {0.0, 0.0, 5.0, 90.0 + offset, v};
+      shot.ball = physics::kUnknownBall;
+      shot.pocket = physics::Pocket::kUnknown;
+      rules::GameState t = s;
+      const rules::ShotReport r = planner_test::playNoiseless(t, shot);
+      if (!r.simulated() || r.verdict.foul || !r.verdict.switch_sides) continue;
+      safeties.push_back({shot, opponent_success(shot)});
+    }
+  }
+  REQUIRE(safeties.size() >= 2);
+  const auto [worst, best] =
+      std::minmax_element(safeties.begin(), safeties.end(),
+                          [](const auto& x, const auto& y) { return x.opponent > y.opponent; });
+  INFO("greedy keeps the turn after the worst " << worst->opponent << ", the best "
+                                                << best->opponent);
+  REQUIRE(worst->opponent > best->opponent + 0.3);
+
+  // The worst first, with equal depth-1 estimates: only depth 2 can tell them apart.
+  std::vector<agent::planner::Variant> variants(2);
+  variants[0].shot = worst->shot;
+  variants[1].shot = best->shot;
+  variants[0].safety = variants[1].safety = true;
+  const std::vector<rules::GameState> placed = {s};
+  agent::planner::Selection sel;
+  sel.best = 0;
+  sel.stats.resize(2);
+  for (auto& st : sel.stats) st.samples = 32;
+  PlannerParams params = depthTwo();
+  params.lookahead_finalists = 2;
+  params.lookahead_outcomes = 32;
+  agent::planner::WorkerPool pool(1);
+  std::vector<agent::planner::Scratch> scratch(1);
+  const agent::planner::Lookahead la = agent::planner::lookAhead(
+      variants, placed, sel, params, noise, pool, scratch, 9, Clock::time_point::max());
+  REQUIRE(la.best >= 0);
+  CHECK(la.best == 1);
+  REQUIRE(la.opponent_chance.size() == 2);
+  CHECK(la.opponent_chance[0] > la.opponent_chance[1]);
+}
