@@ -83,12 +83,17 @@ enum class TurnLoss : std::uint8_t {
 inline constexpr int kTurnLossKinds = 8;
 
 // What limited a lost shot turn (an executed shot that lost the turn or the game), found by
-// replaying the decided shot on the same state: without noise it would have kept the turn
-// (execution: the shot was too fragile under noise); it fails even without noise and no
-// straight-in ghost-ball shot was there (position: greedy's agent/players.h ghostShots list
-// from the cue ball was empty, ball in hand excepted); otherwise the choice itself (selection).
-enum class LossCause : std::uint8_t { kExecution, kPosition, kSelection };
-inline constexpr int kLossCauses = 3;
+// replaying the decided shot on the same state: without noise it would have kept the turn, and
+// it keeps it in at least 90% of kHardShotReplays replays under the game's own noise (execution:
+// a sure shot that the noise beat) or in fewer (hard shot: the position left no sure shot, so
+// the lost turn was decided a shot earlier); it fails even without noise and no straight-in
+// ghost-ball shot was there (position: greedy's agent/players.h ghostShots list from the cue
+// ball was empty, ball in hand excepted); otherwise the choice itself (selection). The last
+// kind was added after the first three, so older JSON keeps its indices.
+enum class LossCause : std::uint8_t { kExecution, kPosition, kSelection, kHardShot };
+inline constexpr int kLossCauses = 4;
+inline constexpr int kHardShotReplays = 100;
+inline constexpr double kSureShotSuccess = 0.9;
 const char* lossCauseName(LossCause c);
 const char* turnLossName(TurnLoss l);
 // The table's and the JSON's name of a loss kind in `game`: 9-ball has no 8-ball, and its

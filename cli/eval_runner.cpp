@@ -68,14 +68,14 @@ TurnLoss classify(const agent::ShotRecord& r, const agent::RetryPolicy& retry) {
   return TurnLoss::kMiss;
 }
 
-// The decided shot replayed without noise on the state it was decided on: would it have kept
-// the turn (or won)?
-bool keepsTurnWithoutNoise(const rules::GameState& before, rules::GameShot shot,
-                           rules::Ruleset ruleset) {
+// The decided shot replayed on the state it was decided on, with `noise` drawn from `rng` (none:
+// exactly as decided): did it keep the turn (or win)?
+bool keepsTurn(const rules::GameState& before, rules::GameShot shot, rules::Ruleset ruleset,
+               const physics::Noise& noise, physics::Rng& rng) {
   thread_local physics::Simulator sim;
   rules::GameState s = before;
   shot.time_spent = 0.0;
-  physics::Rng rng(1);
+  noise.apply(shot.params, rng);
   rules::ExecuteOptions eo;
   eo.ruleset = ruleset;
   const rules::ShotReport r = rules::executeShot(s, shot, sim, rng, eo);
@@ -93,9 +93,19 @@ bool straightShotAvailable(const rules::GameState& s) {
   return cue != nullptr && !agent::ghostShots(s.table, cue->pos, agent::legalTargets(s)).empty();
 }
 
-LossCause lossCause(const agent::ShotRecord& r, rules::Ruleset ruleset) {
+LossCause lossCause(const agent::ShotRecord& r, rules::Ruleset ruleset,
+                    const physics::Noise& noise) {
   const rules::GameState& before = *r.state_before;
-  if (keepsTurnWithoutNoise(before, r.decided, ruleset)) return LossCause::kExecution;
+  physics::Rng exact(1);
+  if (keepsTurn(before, r.decided, ruleset, physics::Noise::none(), exact)) {
+    // The same draws for every lost turn: a fixed seed keeps the run reproducible.
+    physics::Rng rng(0x68617264ull);  // "hard"
+    int kept = 0;
+    for (int k = 0; k < kHardShotReplays; ++k)
+      kept += keepsTurn(before, r.decided, ruleset, noise, rng);
+    return kept >= kSureShotSuccess * kHardShotReplays ? LossCause::kExecution
+                                                       : LossCause::kHardShot;
+  }
   if (!straightShotAvailable(before)) return LossCause::kPosition;
   return LossCause::kSelection;
 }
@@ -105,11 +115,13 @@ LossCause lossCause(const agent::ShotRecord& r, rules::Ruleset ruleset) {
 const char* lossCauseName(LossCause c) {
   switch (c) {
     case LossCause::kExecution:
-      return "execution (keeps the turn without noise)";
+      return "execution (a sure shot, >= 90% with noise)";
     case LossCause::kPosition:
       return "position (no straight-in shot left)";
     case LossCause::kSelection:
       return "selection (fails without noise)";
+    case LossCause::kHardShot:
+      return "hard shot (< 90% with noise)";
   }
   return "?";
 }
@@ -309,7 +321,7 @@ GameTally playTallied(agent::Player& a, agent::Player& b, std::uint64_t seed,
     }
     if (!lost[r.shooter]) s.first_loss = classify(r, lo.retry);
     if (r.report.physics_executed && !r.timed_out && r.state_before != nullptr) {
-      const LossCause cause = lossCause(r, lo.ruleset);
+      const LossCause cause = lossCause(r, lo.ruleset, lo.noise);
       ++s.loss_causes[static_cast<int>(cause)];
       const std::string what = "shot " + std::to_string(shot_number[r.shooter]) + " (" +
                                turnLossName(classify(r, lo.retry), lo.game) + "; " +

@@ -39,6 +39,7 @@ nlohmann::json planToJson(const rules::GameState& state, const agent::planner::P
                    {"position", plan.position},
                    {"total_samples", plan.total_samples},
                    {"lookahead_outcomes", plan.lookahead_outcomes},
+                   {"widened", plan.widened},
                    {"deadline_hit", plan.deadline_hit},
                    {"seconds", plan.seconds}};
   rules::GameState after = state;

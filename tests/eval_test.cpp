@@ -478,17 +478,23 @@ TEST_CASE("lost turns are split by cause, without noise none is blamed on execut
   CHECK(none.loss_causes[1] + none.loss_causes[2] ==
         lost - none.losses[static_cast<int>(cli::TurnLoss::kConceded)]);
   CHECK(lost > 0);
-  // With noise some shots that would have worked fail.
+  CHECK(none.loss_causes[static_cast<int>(cli::LossCause::kHardShot)] == 0);
+  // With noise some shots that would have worked fail; greedy's rarely keep the turn in 90 of
+  // 100 noisy replays, so they are hard shots, not sure ones beaten by the noise.
   o.noise = 1.0;
   const cli::OffBreakResult full = cli::evalOffBreak(o);
-  CHECK(full.loss_causes[static_cast<int>(cli::LossCause::kExecution)] > 0);
+  const int hard = full.loss_causes[static_cast<int>(cli::LossCause::kHardShot)];
+  const int sure = full.loss_causes[static_cast<int>(cli::LossCause::kExecution)];
+  CHECK(hard > 0);
+  CHECK(hard > sure);
 }
 
 TEST_CASE("eval --lost-positions writes the lost turns' positions as a positions file", "[eval]") {
   cli::EvalOptions o = quiet("greedy", 16, 2);
   o.noise = 0.0;
   const cli::OffBreakResult r = cli::evalOffBreak(o);
-  const int lost_executed = r.loss_causes[0] + r.loss_causes[1] + r.loss_causes[2];
+  int lost_executed = 0;
+  for (const int c : r.loss_causes) lost_executed += c;
   REQUIRE(lost_executed > 0);
   const std::vector<rules::GameState> all = cli::parsePositions(r.lost_positions, "lost");
   // One "lost" entry per lost shot turn, and a "before lost" entry for each that had a kept

@@ -148,6 +148,7 @@ PushOut searchPushOut(const rules::GameState& state, const physics::Noise& noise
 JPoolPlanner::JPoolPlanner(PlannerParams params, int threads, std::uint64_t seed)
     : params_(std::move(params)),
       nine_params_(nineBallParams(params_)),
+      wide_params_(wideParams(params_)),
       seed_(seed),
       pool_(threads),
       scratch_(static_cast<std::size_t>(pool_.size())) {}
@@ -174,7 +175,16 @@ Plan JPoolPlanner::plan(const rules::GameState& state, const physics::Noise& noi
             : planShot(state, noise, deadline, seed);
   } else {
     const int own = std::popcount(targetMask(state));
-    p = planShot(state, noise, shotDeadline(clock, own, *active_), seed);
+    const Time deadline = shotDeadline(clock, own, *active_);
+    p = planShot(state, noise, deadline, seed);
+    if (p.samples > 0 && p.success < params_.widen_below && !expired(deadline)) {
+      // A hard position: the losses are there, and so is the time to look wider.
+      active_ = &wide_params_;
+      Plan wide = planShot(state, noise, deadline, taskSeed(seed, 0x77696465ull, 0));  // "wide"
+      active_ = &params_;
+      if (wide.samples > 0 && wide.value > p.value) p = std::move(wide);
+      p.widened = true;
+    }
   }
   p.seconds = since(t0);
   return p;

@@ -46,6 +46,7 @@ struct Plan {
   bool position = false;      // the chosen shot is one of them
   long total_samples = 0;
   int lookahead_outcomes = 0;  // outcomes searched at depth 2 (lookahead.h); 0: depth 1 only
+  bool widened = false;        // a hard position searched again wider (widen_below)
   bool deadline_hit = false;
   double seconds = 0.0;  // wall time of the decision
   // Every variant of the selection that chose `shot`, in the selection's order (empty for the
@@ -78,6 +79,7 @@ class JPoolPlanner {
 
   PlannerParams params_;
   PlannerParams nine_params_;               // nineBallParams(params_)
+  PlannerParams wide_params_;               // wideParams(params_)
   const PlannerParams* active_ = &params_;  // of the game being planned (set by plan())
   std::uint64_t seed_;
   WorkerPool pool_;

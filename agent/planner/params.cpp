@@ -54,6 +54,11 @@ void forEachField(PlannerParams& p, F&& f) {
   f("lookahead_max_balls", p.lookahead_max_balls);
   f("lambda_next", p.lambda_next);
   f("lambda_opponent", p.lambda_opponent);
+  f("widen_below", p.widen_below);
+  f("wide_max_candidates", p.wide_max_candidates);
+  f("wide_max_variants", p.wide_max_variants);
+  f("wide_sides", p.wide_sides);
+  f("wide_speeds", p.wide_speeds);
   f("placements", p.placements);
   f("keep_shooting_min", p.keep_shooting_min);
   f("push_out_play_min", p.push_out_play_min);
@@ -113,6 +118,8 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.lookahead_outcomes >= 1, "lookahead_outcomes", "must be at least 1");
   need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
   need(p.lookahead_samples >= 1, "lookahead_samples", "must be at least 1");
+  need(p.wide_max_candidates >= 1, "wide_max_candidates", "must be at least 1");
+  need(p.wide_max_variants >= 1, "wide_max_variants", "must be at least 1");
   need(p.placements >= 1, "placements", "must be at least 1");
   need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
@@ -139,6 +146,15 @@ PlannerParams nineBallParams(const PlannerParams& p) {
   n.position_targets = p.nine_position_targets;
   n.speeds = p.nine_speeds;
   return n;
+}
+
+PlannerParams wideParams(const PlannerParams& p) {
+  PlannerParams w = p;
+  w.max_candidates = p.wide_max_candidates;
+  w.max_variants = p.wide_max_variants;
+  w.sides = p.wide_sides;
+  w.speeds = p.wide_speeds;
+  return w;
 }
 
 nlohmann::json paramsToJson(const PlannerParams& p) {

@@ -86,6 +86,15 @@ struct PlannerParams {
   int lookahead_max_balls = 15;
   double lambda_next = 30.0;
   double lambda_opponent = 30.0;
+  // A hard position (issue 19 part 1: widen what is aimed where the losses are): when the best
+  // shot found keeps the turn in under `widen_below` of its samples (0: never), the 8-ball shot
+  // is searched again with the wide_* fields in place of max_candidates, max_variants, sides and
+  // speeds, and the better of the two estimates is played.
+  double widen_below = 0.0;
+  int wide_max_candidates = 20;
+  int wide_max_variants = 96;
+  std::vector<double> wide_sides{-0.3, 0.0, 0.3};
+  std::vector<double> wide_speeds{0.8, 1.2, 1.8, 2.6, 3.6, 5.0};
 
   // --- Special situations (§4.4) ---
   int placements = 6;               // ball-in-hand spots whose shots enter the selection
@@ -122,6 +131,8 @@ struct PlannerParams {
 
 // The parameters a 9-ball decision plans with: `p` with its nine_* fields in force.
 PlannerParams nineBallParams(const PlannerParams& p);
+// The parameters of a hard position's second search: `p` with its wide_* fields in force.
+PlannerParams wideParams(const PlannerParams& p);
 
 nlohmann::json paramsToJson(const PlannerParams& p);
 // Throws std::invalid_argument naming `source` and the offending key.

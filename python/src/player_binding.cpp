@@ -75,6 +75,7 @@ class PyPlayer {
     d["candidates"] = p.candidates;
     d["total_samples"] = p.total_samples;
     d["lookahead_outcomes"] = p.lookahead_outcomes;
+    d["widened"] = p.widened;
     d["position"] = p.position;
     d["deadline_hit"] = p.deadline_hit;
     d["seconds"] = p.seconds;
