@@ -97,7 +97,7 @@ void Simulator::removeInvolving(int ball) {
   queue_size_ = kept;
 }
 
-bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
+bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) {
   // The previous call left no overlap, and balls that did not move cannot have created one,
   // so a read-only check of the pairs with a moved ball decides whether FastFiz's full
   // passes would change anything. Only then run them, exactly as FastFiz does.
@@ -114,12 +114,16 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
       }
     }
   }
+  // The test is symmetric in the two balls, so a pair of moved balls is checked once: from the
+  // first of them, with the ones already visited taken out of the others' rows.
+  std::uint32_t visited = 0;
   for (std::uint32_t rest = moved & all; rest != 0 && !any && (moved & all) != all;
        rest &= rest - 1) {
     const int i = std::countr_zero(rest);
+    visited |= 1u << i;
     const Ball& bi = state.balls[i];
     if (!isInPlay(bi.state)) continue;
-    for (std::uint32_t others = near_[i]; others != 0; others &= others - 1) {
+    for (std::uint32_t others = near_[i] & ~visited; others != 0; others &= others - 1) {
       const Ball& bj = state.balls[std::countr_zero(others)];
       if (isInPlay(bj.state) && overlapsFastFiz(bi.pos, bj.pos)) {
         any = true;
@@ -135,15 +139,29 @@ bool Simulator::fixOverlap(TableState& state, std::uint32_t moved) const {
   std::int8_t near_i[kMaxBalls * (kMaxBalls - 1) / 2];
   std::int8_t near_j[kMaxBalls * (kMaxBalls - 1) / 2];
   int near_count = 0;
+  auto consider = [&](int i, int j) {
+    if (!isInPlay(state.balls[j].state)) return;
+    if (exhaustive_ || normSquared(state.balls[i].pos - state.balls[j].pos) < kNear2) {
+      near_i[near_count] = static_cast<std::int8_t>(i);
+      near_j[near_count] = static_cast<std::int8_t>(j);
+      ++near_count;
+    }
+  };
+  // Such pairs have meeting boxes, so once every row of near_ is set up (rows of balls resting
+  // since the start are not) the pairs come from near_. Setting them up costs more than one scan
+  // of every pair, so it is done from a shot's fourth repair on (breaks need dozens).
+  if (!near_complete_ && !exhaustive_ && ++overlap_repairs_ > 3) {
+    for (int k = 0; k < state.count; ++k) updateNear(state.count, k);
+    near_complete_ = true;
+  }
   for (int i = 0; i < state.count; ++i) {
     if (!isInPlay(state.balls[i].state)) continue;
-    for (int j = 0; j < i; ++j) {
-      if (!isInPlay(state.balls[j].state)) continue;
-      if (exhaustive_ || normSquared(state.balls[i].pos - state.balls[j].pos) < kNear2) {
-        near_i[near_count] = static_cast<std::int8_t>(i);
-        near_j[near_count] = static_cast<std::int8_t>(j);
-        ++near_count;
+    if (near_complete_) {
+      for (std::uint32_t rest = near_[i] & ((1u << i) - 1u); rest != 0; rest &= rest - 1) {
+        consider(i, std::countr_zero(rest));
       }
+    } else {
+      for (int j = 0; j < i; ++j) consider(i, j);
     }
   }
   for (int pass = 0; pass < kMaxOverlapPasses; ++pass) {
@@ -490,6 +508,8 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
   // an event (predictAfter refreshes them): two balls that have rested since the start are
   // never looked up as a pair.
   near_.fill(0);
+  near_complete_ = false;
+  overlap_repairs_ = 0;
   for (int k = 0; k < state.count; ++k) {
     if (isMoving(state.balls[k].state)) updateNear(state.count, k);
   }

@@ -73,7 +73,7 @@ class Simulator {
   Pending popEarliest();
   void removeInvolving(int ball);
   // `moved`: bit k set if ball k may have moved since the last call.
-  [[nodiscard]] bool fixOverlap(TableState& state, std::uint32_t moved) const;
+  [[nodiscard]] bool fixOverlap(TableState& state, std::uint32_t moved);
   void predictAfter(const TableState& state, int b1, int b2);
   void predictPair(const TableState& state, int i, int j, int b1, int b2);
   struct BoundaryHit {
@@ -121,6 +121,8 @@ class Simulator {
   // (a collision, or an overlap for fixOverlap) while their boxes meet, so the overlap check and
   // the pair predictions look at these pairs only: O(moved) instead of O(moved × balls).
   std::array<std::uint32_t, kMaxBalls> near_{};
+  bool near_complete_ = false;  // every row of near_ is set up, not only moving balls' (fixOverlap)
+  int overlap_repairs_ = 0;     // fixOverlap's full passes run so far in this shot
   std::array<Friction, kMaxBalls> friction_{};
   std::array<std::uint64_t, kMaxBalls> friction_stamp_{};
   std::uint64_t stamp_ = 0;  // bumped whenever the balls may have changed
