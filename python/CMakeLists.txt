@@ -25,6 +25,13 @@ function(ghostball_pic_twin target)
     PUBLIC $<TARGET_PROPERTY:${target},INTERFACE_INCLUDE_DIRECTORIES>
     PRIVATE $<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>)
   target_compile_definitions(${target}_pic PRIVATE $<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>)
+  # The original's own flags and link-time optimisation (physics/CMakeLists.txt), as built for
+  # the executables.
+  target_compile_options(${target}_pic PRIVATE $<TARGET_PROPERTY:${target},COMPILE_OPTIONS>)
+  get_target_property(ipo ${target} INTERPROCEDURAL_OPTIMIZATION_RELEASE)
+  if(ipo)
+    set_target_properties(${target}_pic PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+  endif()
   target_link_libraries(${target}_pic PRIVATE ghostball_warnings)
 endfunction()
 ghostball_pic_twin(ghostball_physics)
