@@ -36,5 +36,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT GHOSTBALL_FUZZ AND NOT GHOSTBALL
   check_ipo_supported(RESULT ghostball_physics_ipo LANGUAGES CXX)
   if(ghostball_physics_ipo)
     set_target_properties(ghostball_physics PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+    # Identical-code folding would merge advanceInEventLoop into advance (motion.h), which has
+    # callers outside the library and so is not inlined into the event loop.
+    target_compile_options(ghostball_physics PRIVATE -fno-ipa-icf)
   endif()
 endif()

@@ -30,9 +30,8 @@ struct Frame {
   Vec2 from(Vec2 v) const { return {v.x * c - v.y * s, v.x * s + v.y * c}; }
 };
 
-}  // namespace
-
-bool advance(Ball& b, double dt) {
+// advance()'s body, compiled into both entry points below.
+[[gnu::always_inline]] inline bool advanceBall(Ball& b, double dt) {
   switch (b.state) {
     case BallState::kSliding: {
       const double speed0 = norm(b.vel);
@@ -97,6 +96,16 @@ bool advance(Ball& b, double dt) {
   zeroTiny(b.spin.z);
   classify(b);
   return true;
+}
+
+}  // namespace
+
+bool advance(Ball& b, double dt) {
+  return advanceBall(b, dt);
+}
+
+bool advanceInEventLoop(Ball& b, double dt) {
+  return advanceBall(b, dt);
 }
 
 double transitionTime(const Ball& b) {

@@ -40,6 +40,9 @@ inline void classify(Ball& b) {
 // below 1e-11 and reclassifies. Returns false where FastFiz would throw "Cannot normalize
 // vector with magnitdue 0": a ball given as SLIDING or ROLLING with zero velocity.
 [[nodiscard]] bool advance(Ball& b, double dt);
+// The same, for the simulator's event loop alone: called from one place, it is inlined there by
+// link-time optimisation (advance itself has callers outside the optimised library).
+[[nodiscard]] bool advanceInEventLoop(Ball& b, double dt);
 
 // Seconds until the ball's next state change (§4), or a negative value if it has none.
 double transitionTime(const Ball& b);

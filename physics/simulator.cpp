@@ -530,7 +530,7 @@ ShotOutcome Simulator::run(TableState& state, const ShotParams& shot, EventLog* 
       Ball& b = state.balls[k];
       if (isMoving(b.state)) moved |= 1u << k;
       // advance() leaves a resting ball as it is: only moving and spinning ones are advanced.
-      if ((isMoving(b.state) || b.state == BallState::kSpinning) && !advance(b, dt)) {
+      if ((isMoving(b.state) || b.state == BallState::kSpinning) && !advanceInEventLoop(b, dt)) {
         out.error = ShotError::kZeroVector;
         return out;
       }
