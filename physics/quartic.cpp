@@ -90,20 +90,11 @@ RootScan scanForFirstRoot(const double c[5], double t0, double t1, double& root)
   // root GSL could report, including complex pairs with |Im| < 1e-11, on the GSL path.
   double magnitude = 0.0;
   double power = 1.0;
-  // On t in [t0, t1] (t0 >= 0) each term c[k] t^k is at least c[k] t0^k if c[k] > 0, else
-  // c[k] t1^k: their sum bounds f from below over the whole interval.
-  double lower = c[0];
-  double power0 = 1.0;
   for (int k = 0; k < 5; ++k) {
     magnitude += std::fabs(c[k]) * power;
-    if (k > 0) lower += c[k] > 0.0 ? c[k] * power0 : c[k] * power;
     power *= t1;
-    power0 *= t0;
   }
   const double margin = 1e-10 * magnitude + 1e-14;
-  // The crude bound already clears the margin (its rounding is ~1e-15 of the magnitude): the
-  // Bernstein pieces below could only prove the same.
-  if (lower > margin) return RootScan::kNoRoot;
   // Taylor shift to t0 and scale to the unit interval: t = t0 + width·s.
   double a[5] = {c[0], c[1], c[2], c[3], c[4]};
   for (int k = 0; k < 4; ++k) {
