@@ -59,7 +59,8 @@ void addCauses(int (&to)[kLossCauses], const int (&from)[kLossCauses]) {
 }
 
 void printCauses(std::ostream& os, const std::string& indent, const int (&c)[kLossCauses]) {
-  os << indent << "lost turns by cause (the decided shot replayed without noise):\n";
+  os << indent
+     << "lost turns by cause (the decided shot replayed without noise, then 100 times with it):\n";
   for (int k = 0; k < kLossCauses; ++k) {
     os << indent << "  " << std::left << std::setw(44) << lossCauseName(LossCause(k)) << c[k]
        << "\n";
