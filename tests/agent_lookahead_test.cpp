@@ -61,6 +61,15 @@ TEST_CASE("depth 2: the next shot's chance is read off the match's noise", "[age
   const double made =
       agent::planner::nextShotChance(easy, params, physics::Noise::fastfiz(1.0), scratch, 1);
   CHECK(made >= 0.9);
+  // Followed two shots deep (ball 1, then the 8 from where it leaves the cue ball): the chance
+  // of making both, at most the first's and far from nothing on this open table.
+  PlannerParams deeper = params;
+  deeper.lookahead_depth = 3;
+  const double both =
+      agent::planner::nextShotChance(easy, deeper, physics::Noise::fastfiz(1.0), scratch, 1);
+  INFO("first " << made << " both " << both);
+  CHECK(both <= made);
+  CHECK(both > 0.3);
   // A long cut the length of the table: the wider the noise, the lower the chance.
   const rules::GameState hard = position({0.9, 2.0}, {0.3, 0.5}, {0.8, 1.2}, {});
   const double calm =

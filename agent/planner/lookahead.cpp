@@ -17,10 +17,20 @@ bool expired(std::chrono::steady_clock::time_point deadline) {
 
 }  // namespace
 
-double nextShotChance(const rules::GameState& next, const PlannerParams& params,
+namespace {
+
+// The best next shot found from `next`: its sampled chance, and a noisy execution of it that kept
+// the turn (to follow the path further).
+struct NextShot {
+  double chance = 0.0;
+  rules::GameShot shot;
+  physics::ShotParams kept_params{};
+  bool has_kept = false;
+};
+
+NextShot bestNextShot(const rules::GameState& next, const PlannerParams& params,
                       const physics::Noise& noise, Scratch& scratch, std::uint64_t seed) {
-  if (rules::isTerminal(next)) return 1.0;  // reached only by a win: the shooter keeps it
-  if (!rules::isShotRequired(next) || rules::isPositionRequired(next)) return 0.0;
+  NextShot out;
   const bool eight = next.game_type == rules::GameType::kEightBall;
   const std::uint32_t targets = targetMask(next);
   shots::ShotOptions options;
@@ -56,16 +66,47 @@ double nextShotChance(const rules::GameState& next, const PlannerParams& params,
       }
     }
   }
-  double chance = 0.0;
   for (int f = 0; f < have; ++f) {
     int kept = 0;
+    physics::ShotParams first_kept{};
     for (int k = 0; k < params.lookahead_samples; ++k) {
       scratch.rng.seed(
           taskSeed(seed, static_cast<std::uint64_t>(f), static_cast<std::uint64_t>(k)));
       const physics::ShotParams noisy = noise.applied(best[f].shot.params, scratch.rng);
-      kept += inner.simulate(next, best[f].shot, noisy, scratch).kept;
+      const bool keeps = inner.simulate(next, best[f].shot, noisy, scratch).kept;
+      if (keeps && kept == 0) first_kept = noisy;
+      kept += keeps;
     }
-    chance = std::max(chance, static_cast<double>(kept) / params.lookahead_samples);
+    const double chance = static_cast<double>(kept) / params.lookahead_samples;
+    if (chance > out.chance) {
+      out.chance = chance;
+      out.shot = best[f].shot;
+      out.kept_params = first_kept;
+      out.has_kept = kept > 0;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double nextShotChance(const rules::GameState& next, const PlannerParams& params,
+                      const physics::Noise& noise, Scratch& scratch, std::uint64_t seed) {
+  // Along one sampled path: each step's best shot, its chance, then one of its noisy executions
+  // that kept the turn; the product is the chance of making every one of them.
+  rules::GameState state = next;
+  double chance = 1.0;
+  for (int step = 0; step < std::max(1, params.lookahead_depth); ++step) {
+    if (rules::isTerminal(state)) return chance;  // reached only by a win: nothing left to miss
+    if (!rules::isShotRequired(state) || rules::isPositionRequired(state)) return 0.0;
+    const std::uint64_t step_seed = taskSeed(seed, 0x73746570ull, static_cast<std::uint64_t>(step));
+    const NextShot n = bestNextShot(state, params, noise, scratch, step == 0 ? seed : step_seed);
+    chance *= n.chance;
+    if (!n.has_kept || step + 1 >= params.lookahead_depth) break;
+    rules::GameShot executed = n.shot;
+    executed.params = n.kept_params;
+    const rules::ShotReport r = rules::executeShot(state, executed, scratch.sim, scratch.rng);
+    if (!r.simulated() || r.verdict.switch_sides || r.verdict.foul) break;  // cannot happen: kept
   }
   return chance;
 }

@@ -52,6 +52,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("lookahead_speeds", p.lookahead_speeds);
   f("lookahead_samples", p.lookahead_samples);
   f("lookahead_max_balls", p.lookahead_max_balls);
+  f("lookahead_depth", p.lookahead_depth);
   f("lambda_next", p.lambda_next);
   f("lambda_opponent", p.lambda_opponent);
   f("widen_below", p.widen_below);
@@ -118,6 +119,7 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.lookahead_outcomes >= 1, "lookahead_outcomes", "must be at least 1");
   need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
   need(p.lookahead_samples >= 1, "lookahead_samples", "must be at least 1");
+  need(p.lookahead_depth >= 1, "lookahead_depth", "must be at least 1");
   need(p.wide_max_candidates >= 1, "wide_max_candidates", "must be at least 1");
   need(p.wide_max_variants >= 1, "wide_max_variants", "must be at least 1");
   need(p.placements >= 1, "placements", "must be at least 1");

@@ -84,6 +84,9 @@ struct PlannerParams {
   std::vector<double> lookahead_speeds{1.8, 2.6};
   int lookahead_samples = 16;
   int lookahead_max_balls = 15;
+  // Shots followed along one sampled path from each outcome (1: the next shot only); the
+  // chance is then the product of each step's, an estimate of running that many balls.
+  int lookahead_depth = 1;
   double lambda_next = 30.0;
   double lambda_opponent = 30.0;
   // A hard position (issue 19 part 1: widen what is aimed where the losses are): when the best
