@@ -22,26 +22,6 @@ using agent::planner::PlannerParams;
 
 namespace {
 
-// The solids player to shoot, with ball 1 and the 8 on the table and the stripes in `stripes`
-// (every other ball pocketed).
-rules::GameState position(
-    physics::Vec2 cue, physics::Vec2 one, physics::Vec2 eight,
-    std::initializer_list<std::pair<physics::BallId, physics::Vec2>> stripes) {
-  rules::GameState s;
-  s.turn_type = rules::TurnType::kNormal;
-  s.open_table = false;
-  s.solids = true;
-  s.table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
-  s.table.setBall(1, physics::BallState::kStationary, one);
-  s.table.setBall(physics::kEightBall, physics::BallState::kStationary, eight);
-  for (physics::BallId id = 2; id <= 15; ++id) {
-    if (id == physics::kEightBall) continue;
-    s.table.setBall(id, physics::BallState::kPocketedSE, {physics::kTableWidth, 0.0});
-  }
-  for (const auto& [id, at] : stripes) s.table.setBall(id, physics::BallState::kStationary, at);
-  return s;
-}
-
 PlannerParams depthTwo() {
   PlannerParams p = planner_test::fastParams();
   p.common_noise = true;
@@ -57,7 +37,7 @@ TEST_CASE("depth 2: the next shot's chance is read off the match's noise", "[age
   const PlannerParams params = depthTwo();
   agent::planner::Scratch scratch;
   // Straight in from a hand's width: made nearly always at E_FastFiz.
-  const rules::GameState easy = position({0.5, 0.5}, {0.25, 0.25}, {0.8, 1.6}, {});
+  const rules::GameState easy = planner_test::fewBalls({0.5, 0.5}, {0.25, 0.25}, {0.8, 1.6});
   const double made =
       agent::planner::nextShotChance(easy, params, physics::Noise::fastfiz(1.0), scratch, 1);
   CHECK(made >= 0.9);
@@ -71,7 +51,7 @@ TEST_CASE("depth 2: the next shot's chance is read off the match's noise", "[age
   CHECK(both <= made);
   CHECK(both > 0.3);
   // A long cut the length of the table: the wider the noise, the lower the chance.
-  const rules::GameState hard = position({0.9, 2.0}, {0.3, 0.5}, {0.8, 1.2}, {});
+  const rules::GameState hard = planner_test::fewBalls({0.9, 2.0}, {0.3, 0.5}, {0.8, 1.2});
   const double calm =
       agent::planner::nextShotChance(hard, params, physics::Noise::fastfiz(0.25), scratch, 1);
   const double wild =
@@ -114,8 +94,8 @@ TEST_CASE("depth 2: of two safeties it plays the one a real opponent pots less a
           "[agent][planner]") {
   // Solids have only ball 1, mid-table; the stripes' 9 and 10 sit near the far corners. Soft
   // shots at ball 1 pass the turn and leave the cue ball anywhere from near a stripe to far away.
-  const rules::GameState s =
-      position({0.56, 0.5}, {0.56, 1.1}, {0.25, 1.7}, {{9, {0.95, 2.05}}, {10, {0.2, 2.1}}});
+  const rules::GameState s = planner_test::fewBalls({0.56, 0.5}, {0.56, 1.1}, {0.25, 1.7},
+                                                    {{9, {0.95, 2.05}}, {10, {0.2, 2.1}}});
   const physics::Noise noise = physics::Noise::fastfiz(1.0);
   physics::Simulator sim;
   // Independent of the planner: greedy answers each noisy execution of a shot, and how often it

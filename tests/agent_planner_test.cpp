@@ -32,22 +32,7 @@ using agent::planner::PlannerParams;
 
 namespace {
 
-// Cue ball, ball 1 and the 8; every other ball pocketed. The solids player to shoot.
-rules::GameState fewBalls(physics::Vec2 cue, physics::Vec2 one, physics::Vec2 eight,
-                          rules::TurnType turn = rules::TurnType::kNormal) {
-  rules::GameState s;
-  s.turn_type = turn;
-  s.open_table = false;
-  s.solids = true;
-  s.table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
-  s.table.setBall(1, physics::BallState::kStationary, one);
-  s.table.setBall(physics::kEightBall, physics::BallState::kStationary, eight);
-  for (physics::BallId id = 2; id <= 15; ++id) {
-    if (id == physics::kEightBall) continue;
-    s.table.setBall(id, physics::BallState::kPocketedSE, {physics::kTableWidth, 0.0});
-  }
-  return s;
-}
+using planner_test::fewBalls;
 
 // Ball 1 a hand's width from the SW corner on the diagonal, the cue ball behind it on the same
 // line: a straight-in shot (cut angle 0).
@@ -262,7 +247,7 @@ TEST_CASE("jpool: with a game clock the shot's budget is its share of the clock,
 TEST_CASE("jpool: ball-in-hand and behind-the-line placements are legal", "[agent][planner]") {
   for (const rules::TurnType turn : {rules::TurnType::kBallInHand, rules::TurnType::kBehindLine}) {
     // The cue ball's old spot overlaps ball 1, so keeping it would be an overlap.
-    const rules::GameState s = fewBalls({0.4, 0.9}, {0.4, 0.9}, {0.8, 1.2}, turn);
+    const rules::GameState s = fewBalls({0.4, 0.9}, {0.4, 0.9}, {0.8, 1.2}, {}, turn);
     JPoolPlanner planner(fastParams(), 1, 3);
     const Plan p = planner.plan(s, physics::Noise::fastfiz(1.0), Clock::unlimited());
     REQUIRE(p.place_cue);

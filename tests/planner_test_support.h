@@ -2,7 +2,11 @@
 // enough for a unit test, and a shot played on a state without noise.
 #pragma once
 
+#include <initializer_list>
+#include <utility>
+
 #include "agent/planner/params.h"
+#include "physics/constants.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
@@ -14,6 +18,29 @@ inline ghostball::agent::planner::PlannerParams fastParams() {
   p.samples_total = 64;
   p.max_candidates = 6;
   return p;
+}
+
+// Cue ball, ball 1 and the 8, plus `stripes` of the opponent's; every other ball pocketed. The
+// solids player to shoot.
+inline ghostball::rules::GameState fewBalls(
+    ghostball::physics::Vec2 cue, ghostball::physics::Vec2 one, ghostball::physics::Vec2 eight,
+    std::initializer_list<std::pair<ghostball::physics::BallId, ghostball::physics::Vec2>> stripes =
+        {},
+    ghostball::rules::TurnType turn = ghostball::rules::TurnType::kNormal) {
+  namespace physics = ghostball::physics;
+  ghostball::rules::GameState s;
+  s.turn_type = turn;
+  s.open_table = false;
+  s.solids = true;
+  s.table.setBall(physics::kCueBall, physics::BallState::kStationary, cue);
+  s.table.setBall(1, physics::BallState::kStationary, one);
+  s.table.setBall(physics::kEightBall, physics::BallState::kStationary, eight);
+  for (physics::BallId id = 2; id <= 15; ++id) {
+    if (id == physics::kEightBall) continue;
+    s.table.setBall(id, physics::BallState::kPocketedSE, {physics::kTableWidth, 0.0});
+  }
+  for (const auto& [id, at] : stripes) s.table.setBall(id, physics::BallState::kStationary, at);
+  return s;
 }
 
 inline ghostball::rules::ShotReport playNoiseless(ghostball::rules::GameState& s,

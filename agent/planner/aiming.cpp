@@ -18,6 +18,18 @@ constexpr double kWindowSigmas = 6.0;
 
 }  // namespace
 
+shots::ShotOptions candidateOptions(const PlannerParams& params, const rules::GameState& state) {
+  const std::uint32_t targets = targetMask(state);
+  shots::ShotOptions options;
+  options.depth = params.max_object_balls;
+  options.direct = !params.allow_rails;
+  options.pocketable =
+      state.game_type == rules::GameType::kEightBall ? targets : objectBallMask(state.table);
+  options.first_hit = targets;
+  options.min_margin_deg = params.min_margin_deg;
+  return options;
+}
+
 std::optional<physics::ShotParams> legalParams(const physics::TableState& table,
                                                physics::ShotParams p, double theta_min) {
   for (double theta = theta_min; theta <= 70.0; theta += 5.0) {

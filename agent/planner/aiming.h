@@ -43,6 +43,10 @@ struct AimInput {
   double sigma_phi_deg = 0.0;  // the noise model's φ deviation, for the prior
 };
 
+// The step-tree options the planner's candidates come from on `state`: the shooter's legal balls
+// are struck first; 8-ball pots only those, 9-ball any ball (spec §10.5).
+shots::ShotOptions candidateOptions(const PlannerParams& params, const rules::GameState& state);
+
 // The lowest cue elevation from `theta_min` (degrees) in 5° steps that passes the
 // preconditions on `table`; nullopt if none up to 70° does.
 std::optional<physics::ShotParams> legalParams(const physics::TableState& table,

@@ -322,7 +322,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const bool game_is_eight = state.game_type == rules::GameType::kEightBall;
   // 9-ball (spec §10.5): the lowest ball is struck first, and then any ball may drop (the 9 by a
   // combination, carom or kiss wins). 8-ball: the shooter's legal balls only.
-  const std::uint32_t pocketable = game_is_eight ? targets : objectBallMask(state.table);
+  const shots::ShotOptions so = candidateOptions(P, state);
 
   // The states to shoot from: the table as it is, or one per ball-in-hand spot.
   std::vector<rules::GameState> placed;
@@ -355,16 +355,9 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   const int per_placement =
       placing ? std::max(2, P.max_candidates / static_cast<int>(placed.size()) + 1)
               : P.max_candidates;
-  shots::ShotGenerator gen;
-  shots::ShotOptions so;
-  so.depth = P.max_object_balls;
-  so.direct = !P.allow_rails;
-  so.pocketable = pocketable;
-  so.first_hit = targets;
-  so.min_margin_deg = P.min_margin_deg;
   int total_candidates = 0;
   for (std::size_t i = 0; i < placed.size(); ++i) {
-    const auto& all = gen.generate(placed[i].table, so);
+    const auto& all = scratch_[0].generator.generate(placed[i].table, so);
     for (const shots::Shot& s : all) {
       if (static_cast<int>(candidates[i].size()) >= per_placement) break;
       candidates[i].push_back(s);
@@ -477,7 +470,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     in.placed = &placed.front();
     in.evaluator = &evaluator;
     in.sigma_phi_deg = noise.sigma.phi;
-    for (Variant& v : sweepPots(in, pocketable, P.sweep_variants, scratch_[0])) {
+    for (Variant& v : sweepPots(in, so.pocketable, P.sweep_variants, scratch_[0])) {
       variants.push_back(std::move(v));
     }
   }

@@ -15,10 +15,6 @@ bool expired(std::chrono::steady_clock::time_point deadline) {
   return std::chrono::steady_clock::now() >= deadline;
 }
 
-}  // namespace
-
-namespace {
-
 // The best next shot found from `next`: its sampled chance, and a noisy execution of it that kept
 // the turn (to follow the path further).
 struct NextShot {
@@ -31,15 +27,8 @@ struct NextShot {
 NextShot bestNextShot(const rules::GameState& next, const PlannerParams& params,
                       const physics::Noise& noise, Scratch& scratch, std::uint64_t seed) {
   NextShot out;
-  const bool eight = next.game_type == rules::GameType::kEightBall;
-  const std::uint32_t targets = targetMask(next);
-  shots::ShotOptions options;
-  options.depth = params.max_object_balls;
-  options.direct = !params.allow_rails;
-  options.pocketable = eight ? targets : objectBallMask(next.table);
-  options.first_hit = targets;
-  options.min_margin_deg = params.min_margin_deg;
-  const std::vector<shots::Shot>& shots = scratch.generator.generate(next.table, options);
+  const std::vector<shots::Shot>& shots =
+      scratch.generator.generate(next.table, candidateOptions(params, next));
 
   const Evaluator inner(params, next);
   AimInput in;
@@ -55,14 +44,15 @@ NextShot bestNextShot(const rules::GameState& next, const PlannerParams& params,
       const auto aimed =
           aimCandidate(in, shots[static_cast<std::size_t>(c)], c, 0.0, 0.0, v, scratch);
       if (!aimed) continue;
-      int slot = have < kSampledNextShots ? have++ : kSampledNextShots;
-      if (slot == kSampledNextShots) {
-        if (!(aimed->window_deg > best[kSampledNextShots - 1].window_deg)) continue;
-        slot = kSampledNextShots - 1;
+      if (have < kSampledNextShots) {
+        best[have++] = *aimed;
+      } else if (aimed->window_deg > best[have - 1].window_deg) {
+        best[have - 1] = *aimed;  // the narrowest of the kept is replaced
+      } else {
+        continue;
       }
-      best[slot] = *aimed;
-      for (; slot > 0 && best[slot].window_deg > best[slot - 1].window_deg; --slot) {
-        std::swap(best[slot], best[slot - 1]);
+      for (int k = have - 1; k > 0 && best[k].window_deg > best[k - 1].window_deg; --k) {
+        std::swap(best[k], best[k - 1]);
       }
     }
   }
@@ -96,7 +86,7 @@ double nextShotChance(const rules::GameState& next, const PlannerParams& params,
   // that kept the turn; the product is the chance of making every one of them.
   rules::GameState state = next;
   double chance = 1.0;
-  for (int step = 0; step < std::max(1, params.lookahead_depth); ++step) {
+  for (int step = 0; step < params.lookahead_depth; ++step) {
     if (rules::isTerminal(state)) return chance;  // reached only by a win: nothing left to miss
     if (!rules::isShotRequired(state) || rules::isPositionRequired(state)) return 0.0;
     const std::uint64_t step_seed = taskSeed(seed, 0x73746570ull, static_cast<std::uint64_t>(step));
