@@ -16,10 +16,12 @@ namespace {
 
 void printRow(const char* name, const rules::GameShot& s, const agent::BreakMeasure& m) {
   std::printf(
-      "%-16s %7.3f %7.3f %7.3f %8.3f %6.3f %6.3f %6.3f  %5.1f%% [%5.1f, %5.1f]  %5.1f%%  %5.1f%%\n",
+      "%-16s %7.3f %7.3f %7.3f %8.3f %6.3f %6.3f %6.3f  %5.1f%% [%5.1f, %5.1f]  %5.1f%%  %5.1f%%"
+      "  %5.1f%%  %5.1f%%\n",
       name, s.params.a, s.params.b, s.params.theta, s.params.phi, s.params.v, s.cue_x, s.cue_y,
       100 * m.success.rate(), 100 * m.success.low(), 100 * m.success.high(),
-      100 * m.with_shot.rate(), 100 * m.pocketed.rate());
+      100 * m.with_shot.rate(), 100 * m.pocketed.rate(), 100 * m.kept.rate(),
+      100 * m.open_balls.rate());
 }
 
 nlohmann::json toJson(const rules::GameShot& s, const agent::BreakMeasure& m) {
@@ -36,7 +38,9 @@ nlohmann::json toJson(const rules::GameShot& s, const agent::BreakMeasure& m) {
           {"ci95", {m.success.low(), m.success.high()}},
           {"with_shot", m.with_shot.rate()},
           {"pocketed", m.pocketed.rate()},
-          {"open_balls", m.open_balls.rate()}};
+          {"open_balls", m.open_balls.rate()},
+          {"kept", m.kept.rate()},
+          {"kept_ci95", {m.kept.low(), m.kept.high()}}};
 }
 
 }  // namespace
@@ -49,6 +53,8 @@ std::string breakSearchCommand(const BreakSearchCliOptions& o) {
   if (o.ruleset != "fastfiz") c << " --ruleset " << o.ruleset;
   if (o.game != "eight") c << " --game " << o.game;
   if (o.search.open_weight != 0.0) c << " --open-weight " << o.search.open_weight;
+  if (o.search.keep_turn) c << " --keep-turn";
+  if (o.search.pocket_weight != 0.0) c << " --pocket-weight " << o.search.pocket_weight;
   return c.str();
 }
 
@@ -72,10 +78,12 @@ int runBreakSearch(BreakSearchCliOptions o) {
               o.search.particles, o.search.iterations, o.search.samples, r.simulations, secs);
   std::printf(
       "success on a fresh validation set of %d %s racks x noise draws (noise x%g), 95%% "
-      "Wilson CI; 'shot': also a straight-in shot left; 'down': an object ball pocketed\n",
+      "Wilson CI; 'shot': also a straight-in shot left; 'down': an object ball pocketed; 'kept': "
+      "the breaker shoots again, a ball down or not; 'open': balls out of any cluster\n",
       o.search.validation, o.game.c_str(), o.noise);
-  std::printf("%-16s %7s %7s %7s %8s %6s %6s %6s  %-21s  %6s  %6s\n", "break", "a mm", "b mm",
-              "θ °", "φ °", "V m/s", "x m", "y m", "success", "shot", "down");
+  std::printf("%-16s %7s %7s %7s %8s %6s %6s %6s  %-21s  %6s  %6s  %6s  %6s\n", "break", "a mm",
+              "b mm", "θ °", "φ °", "V m/s", "x m", "y m", "success", "shot", "down", "kept",
+              "open");
   printRow("found", r.best, r.validation);
   printRow("fastfiz default", agent::fastFizDefaultBreak(), r.fastfiz_default);
   const std::vector<rules::GameShot> thesis = agent::thesisBreaks();

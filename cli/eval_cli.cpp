@@ -174,6 +174,14 @@ std::shared_ptr<EvalCli> addEvalCommands(CLI::App& app) {
                    "Objective weight of the balls left out of a cluster after the break")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
+  c.break_search->add_flag("--keep-turn", b.search.keep_turn,
+                           "8-ball: score the turn kept (a ball down or four rails) in place of "
+                           "success, the shot left and the open balls over kept breaks");
+  c.break_search
+      ->add_option("--pocket-weight", b.search.pocket_weight,
+                   "With --keep-turn: objective weight of the breaks that also drop a ball")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   c.break_search->add_option("--particles", b.search.particles, "Swarm size")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/break/stored_break.h"
 #include "agent/planner/aiming.h"
 #include "agent/planner/jpool_player.h"
 #include "agent/planner/params.h"
@@ -403,4 +404,40 @@ TEST_CASE("jpool: term G plays the 8 out of its cluster while the group still ha
   without_g.lambda_eight = 0.0;
   CHECK(eight_moved(with_g) > 0.05);     // m: the 8 is knocked out of the cluster
   CHECK(eight_moved(without_g) < 0.01);  // the control: without G the 8 stays put
+}
+
+TEST_CASE("jpool breaks with the run-out break at x1 only, and with the breaks its params name",
+          "[agent][planner][break]") {
+  physics::Rng rng(7);
+  const rules::GameState rack = rules::rackedState(rules::GameType::kEightBall, rng);
+  const agent::StoredBreak* runout = agent::runoutBreak(1.0);
+  REQUIRE(runout != nullptr);
+  const auto breaksWith = [&](const PlannerParams& params, double noise) {
+    JPoolPlanner planner(params, 1, 3);
+    const Plan p = planner.plan(rack, physics::Noise::fastfiz(noise), Clock::unlimited());
+    CHECK(p.kind == "break");
+    return p.shot;
+  };
+  const auto same = [](const rules::GameShot& a, const rules::GameShot& b) {
+    return a.params == b.params && a.cue_x == b.cue_x && a.cue_y == b.cue_y;
+  };
+  PlannerParams params = fastParams();
+  REQUIRE(params.runout_break);  // on by default
+  CHECK(same(breaksWith(params, 1.0), runout->shot));
+  // No run-out break was measured better at x0.5: the sampled choice among the others.
+  CHECK(agent::runoutBreak(0.5) == nullptr);
+  CHECK_FALSE(same(breaksWith(params, 0.5), runout->shot));
+  PlannerParams sampled = params;
+  sampled.runout_break = false;
+  CHECK_FALSE(same(breaksWith(sampled, 1.0), runout->shot));
+  // `breaks` names the only break to play (table 4.1 (a) here), whatever the noise.
+  PlannerParams named = params;
+  named.breaks = {2.122, 4.795, 21.027, 307.421, 4.354, 0.756, 1.808};
+  for (const double noise : {1.0, 0.5}) {
+    const rules::GameShot s = breaksWith(named, noise);
+    CHECK(s.params.v == 4.354);
+    CHECK(s.params.phi == 307.421);
+    CHECK(s.cue_x == 0.756);
+    CHECK(s.cue_y == 1.808);
+  }
 }

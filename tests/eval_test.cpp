@@ -81,7 +81,14 @@ class SlowPlayer final : public agent::Player {
 std::string withoutClocks(const std::string& state) {
   std::istringstream in(state);
   std::string out, field;
-  for (int k = 0; in >> field; ++k) out += (k == 0 ? "" : " ") + (k == 2 || k == 3 ? "T" : field);
+  for (int k = 0; in >> field; ++k) {
+    if (k > 0) out.push_back(' ');
+    if (k == 2 || k == 3) {
+      out.push_back('T');
+    } else {
+      out.append(field);
+    }
+  }
   return out;
 }
 
@@ -412,6 +419,66 @@ TEST_CASE("the stored breaks re-measured on a fresh seed lie within their confid
   // The one-argument form is the tournament's noise.
   CHECK(&agent::storedBreak(rules::GameType::kEightBall) ==
         &agent::storedBreak(rules::GameType::kEightBall, 1.0));
+}
+
+TEST_CASE(
+    "the run-out break keeps the turn a little less often than the soft breaks and drops "
+    "more balls, as stored",
+    "[eval][break]") {
+  physics::Simulator sim;
+  const agent::StoredBreak* b = agent::runoutBreak(1.0);
+  REQUIRE(b != nullptr);
+  INFO("run-out break: " << b->provenance);
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  const agent::BreakMeasure m =
+      agent::measureBreak(b->shot, noise, 0xF2E5A1ull, 400, sim, rules::Ruleset::kFastFiz,
+                          rules::GameType::kEightBall, true);
+  // The stored figures (2000 samples) lie in the fresh measurement's 95% intervals.
+  CHECK(b->kept >= m.kept.low());
+  CHECK(b->kept <= m.kept.high());
+  CHECK(b->success >= m.success.low());
+  CHECK(b->success <= m.success.high());
+  // Against table 4.1 (a), the soft break the sampled choice mostly played, on the same racks
+  // and draws: fewer turns kept, more balls down, more balls out of the rack's cluster.
+  const agent::BreakMeasure soft =
+      agent::measureBreak(agent::thesisBreaks()[0], noise, 0xF2E5A1ull, 400, sim,
+                          rules::Ruleset::kFastFiz, rules::GameType::kEightBall, true);
+  CHECK(soft.kept.rate() > m.kept.rate());
+  CHECK(m.kept.rate() > 0.94);
+  CHECK(m.pocketed.rate() > soft.pocketed.rate() + 0.15);
+  CHECK(m.open_balls.rate() > soft.open_balls.rate() + 0.05);
+}
+
+TEST_CASE("a four-rail break without a ball down keeps the turn but is no success",
+          "[eval][break]") {
+  // Spec §10.3's table: no scratch, no 8, and four rails or a ball down: the breaker continues.
+  // Table 4.1 (b) drives the rack into the rails and pockets almost nothing.
+  physics::Simulator sim;
+  const rules::GameShot b = agent::thesisBreaks()[1];
+  const agent::BreakMeasure kept =
+      agent::measureBreak(b, physics::Noise::none(), 3, 40, sim, rules::Ruleset::kFastFiz,
+                          rules::GameType::kEightBall, true);
+  CHECK(kept.kept.hits >= 36);
+  CHECK(kept.success.hits <= 2);
+  // Without keep_turn the same racks count the same kept turns, but neither the shot left nor
+  // the open balls are measured over them (success only).
+  const agent::BreakMeasure plain = agent::measureBreak(b, physics::Noise::none(), 3, 40, sim);
+  CHECK(plain.kept.hits == kept.kept.hits);
+  CHECK(plain.success.hits == kept.success.hits);
+  CHECK(plain.open_balls.trials < kept.open_balls.trials);
+  // The search with the kept turn as its objective finds breaks that keep it.
+  agent::BreakSearchOptions o;
+  o.particles = 4;
+  o.iterations = 2;
+  o.samples = 10;
+  o.finalists = 2;
+  o.selection = 20;
+  o.validation = 60;
+  o.keep_turn = true;
+  o.pocket_weight = 0.2;
+  const agent::BreakSearchResult r = agent::searchBreak(o);
+  CHECK(r.validation.kept.rate() >= 0.8);
+  CHECK(r.validation.kept.hits >= r.validation.success.hits);
 }
 
 TEST_CASE("the break search is deterministic and its measure tells a dead break from a live one",

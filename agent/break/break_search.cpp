@@ -56,8 +56,11 @@ rules::GameShot toShot(const Point& p) {
 double objective(const BreakMeasure& m, const BreakSearchOptions& o) {
   const double shot_weight =
       o.game == rules::GameType::kNineBall ? kNineBallShotWeight : kShotWeight;
-  double score = m.success.rate() + shot_weight * m.with_shot.rate();
-  if (o.open_weight != 0.0) score += o.open_weight * m.success.rate() * m.open_balls.rate();
+  const bool keep = o.keep_turn && o.game == rules::GameType::kEightBall;
+  const double base = keep ? m.kept.rate() : m.success.rate();
+  double score = base + shot_weight * m.with_shot.rate();
+  if (o.open_weight != 0.0) score += o.open_weight * base * m.open_balls.rate();
+  if (keep) score += o.pocket_weight * m.success.rate();
   return score;
 }
 
@@ -96,8 +99,9 @@ std::vector<rules::GameShot> thesisBreaks() {
 
 BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noise,
                           std::uint64_t set_seed, int samples, physics::Simulator& sim,
-                          rules::Ruleset ruleset, rules::GameType game) {
+                          rules::Ruleset ruleset, rules::GameType game, bool keep_turn) {
   BreakMeasure m;
+  keep_turn = keep_turn && game == rules::GameType::kEightBall;
   rules::ExecuteOptions eo;
   eo.ruleset = ruleset;
   for (int k = 0; k < samples; ++k) {
@@ -109,6 +113,7 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
     noise.apply(executed.params, noise_rng);
     const rules::ShotReport r = rules::executeShot(state, executed, sim, rng, eo);
     ++m.success.trials;
+    ++m.kept.trials;
     ++m.with_shot.trials;
     ++m.pocketed.trials;
     if (r.simulated()) {
@@ -120,19 +125,23 @@ BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noi
       }
     }
     if (r.error != rules::RulesError::kNone || r.result != rules::ShotResult::kOk) continue;
-    if (!r.physics_executed || r.verdict.foul || !r.verdict.legal_pocket) continue;
+    if (!r.physics_executed || r.verdict.foul) continue;
     if (game == rules::GameType::kNineBall) {
+      if (!r.verdict.legal_pocket) continue;
       if (r.verdict.game_over) {  // the 9 on the break: the breaker has won
-        if (r.verdict.shooter_wins) ++m.success.hits, ++m.with_shot.hits;
+        if (r.verdict.shooter_wins) ++m.success.hits, ++m.kept.hits, ++m.with_shot.hits;
         continue;
       }
       if (state.turn_type != rules::TurnType::kNineBallFirstShot || !state.cur_player_started) {
         continue;
       }
-    } else if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) {
-      continue;
+      ++m.kept.hits;
+    } else {
+      if (state.turn_type != rules::TurnType::kNormal || !state.cur_player_started) continue;
+      ++m.kept.hits;
+      if (!r.verdict.legal_pocket && !keep_turn) continue;
     }
-    ++m.success.hits;
+    if (r.verdict.legal_pocket) ++m.success.hits;
     for (const physics::Ball& b : state.table) {
       if (b.id == physics::kCueBall || !physics::isInPlay(b.state)) continue;
       bool alone = true;
@@ -157,8 +166,9 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   physics::Rng rng(physics::splitmix64(o.seed ^ 0x50534F00ull));  // "PSO": the swarm's own draws
   const auto score = [&](const Point& p) {
     res.simulations += o.samples;
-    return objective(measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game),
-                     o);
+    return objective(
+        measureBreak(toShot(p), o.noise, o.seed, o.samples, sim, o.ruleset, o.game, o.keep_turn),
+        o);
   };
   const int n = std::max(2, o.particles);
   std::vector<Particle> swarm(static_cast<std::size_t>(n));
@@ -221,7 +231,7 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
   for (int i = 0; i < finalists; ++i) {
     const Particle& p = swarm[static_cast<std::size_t>(i)];
     const BreakMeasure m = measureBreak(toShot(p.best), o.noise, o.seed ^ kSelectionSalt,
-                                        o.selection, sim, o.ruleset, o.game);
+                                        o.selection, sim, o.ruleset, o.game, o.keep_turn);
     res.simulations += o.selection;
     if (objective(m, o) > best_selection) {
       best_selection = objective(m, o);
@@ -230,11 +240,13 @@ BreakSearchResult searchBreak(const BreakSearchOptions& o, const BreakProgress& 
     }
   }
   const std::uint64_t vseed = o.seed ^ kValidationSalt;
-  res.validation = measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset, o.game);
-  res.fastfiz_default =
-      measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim, o.ruleset, o.game);
+  res.validation =
+      measureBreak(res.best, o.noise, vseed, o.validation, sim, o.ruleset, o.game, o.keep_turn);
+  res.fastfiz_default = measureBreak(fastFizDefaultBreak(), o.noise, vseed, o.validation, sim,
+                                     o.ruleset, o.game, o.keep_turn);
   for (const rules::GameShot& t : thesisBreaks()) {
-    res.thesis.push_back(measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset, o.game));
+    res.thesis.push_back(
+        measureBreak(t, o.noise, vseed, o.validation, sim, o.ruleset, o.game, o.keep_turn));
   }
   res.simulations += static_cast<long long>(o.validation) * 7;
   return res;

@@ -22,11 +22,15 @@
 namespace ghostball::agent {
 
 struct BreakMeasure {
-  Proportion success;    // successful breaks
-  Proportion with_shot;  // successful breaks leaving a straight-in shot
-  Proportion pocketed;   // breaks that dropped an object ball (a foul or not)
-  // Over the successful breaks, the object balls left on the table with no other object ball
-  // within 4R of them (out of the rack's cluster; 9-ball's objective, see .cpp).
+  Proportion success;  // successful breaks
+  // 8-ball: breaks after which the breaker shoots again on a normal turn, a ball down or not
+  // (FastFiz also keeps the turn after four rail contacts, spec §10.3; 9-ball: as success).
+  Proportion kept;
+  // Successful breaks (kept breaks with `keep_turn`) leaving a straight-in shot.
+  Proportion with_shot;
+  Proportion pocketed;  // breaks that dropped an object ball (a foul or not)
+  // Over the successful (with `keep_turn`: kept) breaks, the object balls left on the table with no
+  // other object ball within 4R of them (out of the rack's cluster; 9-ball's objective, see .cpp).
   Proportion open_balls;
 };
 
@@ -41,7 +45,8 @@ std::uint64_t breakSampleSeed(std::uint64_t set_seed, int k);
 BreakMeasure measureBreak(const rules::GameShot& shot, const physics::Noise& noise,
                           std::uint64_t set_seed, int samples, physics::Simulator& sim,
                           rules::Ruleset ruleset = rules::Ruleset::kFastFiz,
-                          rules::GameType game = rules::GameType::kEightBall);
+                          rules::GameType game = rules::GameType::kEightBall,
+                          bool keep_turn = false);
 
 // A break from the seven variables: a, b in mm, θ, φ in degrees, V0 in m/s, x, y in m.
 rules::GameShot breakShot(double a, double b, double theta, double phi, double v, double x,
@@ -66,6 +71,12 @@ struct BreakSearchOptions {
   // Weight of the balls' openness after a successful break (success × open_balls) in the
   // objective; 0: not counted. 9-ball runs end at the rack's frozen back rows otherwise.
   double open_weight = 0.0;
+  // 8-ball: score the turn kept (`kept`) in place of `success`, and measure the shot left and the
+  // open balls over kept breaks; `success` (a ball down as well) then weighs `pocket_weight`.
+  // The planner's run-out after a kept break is what an off-break game is (issue 19): a soft
+  // four-rail break keeps the turn more often, a hard one leaves fewer balls and a wider table.
+  bool keep_turn = false;
+  double pocket_weight = 0.0;
 };
 
 struct BreakSearchResult {

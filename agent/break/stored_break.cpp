@@ -92,6 +92,23 @@ StoredBreak nineSearchedWithoutNoise() {
                    "--samples 160 --validation 2000 --game nine");
 }
 
+// `break-search --keep-turn` at x1: kept 96.8 % [95.9, 97.5] of 2000 fresh racks x noise draws
+// (thesis 4.1 (a): 99.7 %), an object ball down on 79.6 % (53.8 %), 72.6 % of the balls left out
+// of any cluster (56.9 %). Off the break, `eval offbreak --player jpool --noise 1`, 1000 games
+// on seeds 1919, 2929 and 3939: 883 won against 845 with the sampled choice of the other breaks.
+StoredBreak runoutAtFullNoise() {
+  StoredBreak s =
+      found(0.9318651808163253, 1.6076579108279485, 14.313327028646238, 308.70029558226815,
+            5.878752371698414, 0.7595502293505902, 1.7469938613261544, 1.0, 1534, 2000,
+            0.7479716846539881, 0.7850046120978229, 0.874,
+            "ghostball break-search --noise 1 --seed 1 --particles 40 --iterations 60 "
+            "--samples 200 --validation 2000 --open-weight 0.2 --keep-turn "
+            "--pocket-weight 0.2");
+  s.pocketed = 0.796;
+  s.kept = 0.968;
+  return s;
+}
+
 }  // namespace
 
 const StoredBreak& storedBreak(rules::GameType type, double noise_scale) {
@@ -110,6 +127,12 @@ const StoredBreak& storedBreak(rules::GameType type, double noise_scale) {
   if (noise_scale < 0.25) return none;
   if (noise_scale < 0.75) return half;
   return full;
+}
+
+const StoredBreak* runoutBreak(double noise_scale) {
+  static const StoredBreak full = runoutAtFullNoise();
+  if (noise_scale >= 0.75 && noise_scale < 1.5) return &full;
+  return nullptr;
 }
 
 const StoredBreak& storedBreak(rules::GameType type) {

@@ -18,6 +18,8 @@ struct StoredBreak {
   double ci_high = 0.0;
   double fastfiz_default_success = 0.0;  // FastFiz's default break on the same samples
   double pocketed = -1.0;  // fraction of the samples with an object ball down (−1: not recorded)
+  double kept = -1.0;  // fraction with the breaker to shoot again, a ball down or not (−1: not
+                       // recorded)
 };
 
 // The stored break for a game type at the tournament's noise (×1 E_FastFiz).
@@ -25,5 +27,13 @@ const StoredBreak& storedBreak(rules::GameType type);
 // The break searched and measured at the noise level nearest `noise_scale` (×E_FastFiz: 1, 0.5
 // or 0 = none), for the 8-ball or the 9-ball rack (spec §9).
 const StoredBreak& storedBreak(rules::GameType type, double noise_scale);
+
+// The 8-ball break for the run-out (issue 19): searched with the turn kept as the objective and
+// the balls dropped and left out of a cluster weighed in (`break-search --keep-turn`). It keeps
+// the turn a little less often than the soft four-rail breaks of thesis table 4.1, which the
+// planner's sampled choice preferred, and leaves fewer balls, spread wider: the off-break game
+// after it is won more often (agent/planner/README.md). nullptr at a noise level where none was
+// measured better off the break; `noise_scale` as above.
+const StoredBreak* runoutBreak(double noise_scale);
 
 }  // namespace ghostball::agent

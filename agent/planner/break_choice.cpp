@@ -24,23 +24,38 @@ constexpr BreakRow kThesisBreaks[] = {
 }  // namespace
 
 void breakVariants(const rules::GameState& state, std::vector<Variant>& variants,
-                   std::vector<rules::GameState>& placed, Scratch& scratch, double noise_scale) {
+                   std::vector<rules::GameState>& placed, Scratch& scratch, double noise_scale,
+                   const PlannerParams& params) {
   std::vector<rules::GameShot> shots;
-  if (state.game_type == rules::GameType::kNineBall) {
+  const bool eight = state.game_type == rules::GameType::kEightBall;
+  const StoredBreak* runout = eight ? runoutBreak(noise_scale) : nullptr;
+  if (!eight) {
     shots.push_back(storedBreak(state.game_type, noise_scale).shot);
-  }
-  // The breaks the offline search stored for each noise level all compete: the samples, drawn
-  // at this game's noise, decide between them.
-  for (double scale : {1.0, 0.5, 0.0}) {
-    if (state.game_type == rules::GameType::kNineBall) break;
-    const rules::GameShot& stored = storedBreak(state.game_type, scale).shot;
-    bool seen = false;
-    for (const rules::GameShot& s : shots)
-      seen =
-          seen || (s.params == stored.params && s.cue_x == stored.cue_x && s.cue_y == stored.cue_y);
-    if (!seen) shots.push_back(stored);
-  }
-  if (state.game_type == rules::GameType::kEightBall) {
+  } else if (params.breaks.size() % 7 == 0) {
+    for (std::size_t i = 0; i + 7 <= params.breaks.size(); i += 7) {
+      const double* r = &params.breaks[i];
+      rules::GameShot s;
+      s.params = {r[0], r[1], r[2], r[3], r[4]};
+      s.cue_x = r[5];
+      s.cue_y = r[6];
+      shots.push_back(s);
+    }
+  } else if (params.runout_break && runout != nullptr) {
+    // Played alone: the samples of the first round would rate it below the soft breaks, which
+    // keep the turn more often; what it buys, a shorter and more open run-out, shows only in
+    // whole games (stored_break.h).
+    shots.push_back(runout->shot);
+  } else {
+    // The breaks the offline search stored for each noise level and table 4.1's all compete:
+    // the samples, drawn at this game's noise, decide between them.
+    for (double scale : {1.0, 0.5, 0.0}) {
+      const rules::GameShot& stored = storedBreak(state.game_type, scale).shot;
+      bool seen = false;
+      for (const rules::GameShot& s : shots)
+        seen = seen ||
+               (s.params == stored.params && s.cue_x == stored.cue_x && s.cue_y == stored.cue_y);
+      if (!seen) shots.push_back(stored);
+    }
     for (const BreakRow& r : kThesisBreaks) {
       rules::GameShot s;
       s.params = {r.a, r.b, r.theta, r.phi, r.v};

@@ -196,7 +196,7 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
   std::vector<rules::GameState> placed;
   // The game's noise as a multiple of E_FastFiz (φ's σ stands for all five).
   const double noise_scale = noise.sigma.phi / physics::kFastFizSigmas.phi;
-  breakVariants(state, variants, placed, scratch_[0], noise_scale);
+  breakVariants(state, variants, placed, scratch_[0], noise_scale, params_);
   Plan p;
   p.kind = "break";
   p.place_cue = true;

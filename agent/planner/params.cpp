@@ -45,6 +45,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("safety_variants", p.safety_variants);
   f("sweep_below", p.sweep_below);
   f("sweep_variants", p.sweep_variants);
+  f("breaks", p.breaks);
+  f("runout_break", p.runout_break);
   f("common_noise", p.common_noise);
   f("lookahead_finalists", p.lookahead_finalists);
   f("lookahead_outcomes", p.lookahead_outcomes);
@@ -136,6 +138,8 @@ void validate(const PlannerParams& p, const std::string& source) {
   for (double v : p.speeds) need(v > 0.0 && v <= 10.0, "speeds", "each in (0, 10] m/s");
   for (double b : p.spins) need(b >= -0.9 && b <= 0.9, "spins", "each in [-0.9, 0.9] radii");
   for (double a : p.sides) need(a >= -0.9 && a <= 0.9, "sides", "each in [-0.9, 0.9] radii");
+  need(p.breaks.size() % 7 == 0 || p.breaks == std::vector<double>{0.0}, "breaks",
+       "7 numbers per break (a, b, theta, phi, v, x, y), or [0] for the stored ones");
 }
 
 }  // namespace

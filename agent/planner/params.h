@@ -66,6 +66,12 @@ struct PlannerParams {
   int safety_variants = 12;     // safeties entering the first round
   int sweep_below = 4;          // fewer aimed pots than this: also sweep φ for pots (safety.h)
   int sweep_variants = 8;       // sweep pots entering the first round
+  // The 8-ball break (break_choice.h): the breaks to sample, 7 numbers each (a mm, b mm, θ °,
+  // φ °, V0 m/s, cue x m, y m), in place of the stored ones; a single 0: the stored ones.
+  std::vector<double> breaks{0.0};
+  // The stored run-out break alone where one was measured for the game's noise (stored_break.h);
+  // false, or at other noise levels: the stored breaks of every level and table 4.1's compete.
+  bool runout_break = true;
   // Common random numbers: sample k of every variant draws the same noise (taskSeed(seed, 0, k)),
   // so the halving compares variants on the same executions and a difference in their means is
   // the shots' difference, not the draws'. false: each variant draws its own (taskSeed(seed, j,
