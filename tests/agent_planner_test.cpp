@@ -406,7 +406,7 @@ TEST_CASE("jpool: term G plays the 8 out of its cluster while the group still ha
   CHECK(eight_moved(without_g) < 0.01);  // the control: without G the 8 stays put
 }
 
-TEST_CASE("jpool breaks with the run-out break at x1 only, and with the breaks its params name",
+TEST_CASE("jpool breaks with the run-out break from x1 up, and with the breaks its params name",
           "[agent][planner][break]") {
   physics::Rng rng(7);
   const rules::GameState rack = rules::rackedState(rules::GameType::kEightBall, rng);
@@ -424,6 +424,7 @@ TEST_CASE("jpool breaks with the run-out break at x1 only, and with the breaks i
   PlannerParams params = fastParams();
   REQUIRE(params.runout_break);  // on by default
   CHECK(same(breaksWith(params, 1.0), runout->shot));
+  CHECK(same(breaksWith(params, 2.0), runout->shot));
   // No run-out break was measured better at x0.5: the sampled choice among the others.
   CHECK(agent::runoutBreak(0.5) == nullptr);
   CHECK_FALSE(same(breaksWith(params, 0.5), runout->shot));

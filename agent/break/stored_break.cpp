@@ -95,7 +95,8 @@ StoredBreak nineSearchedWithoutNoise() {
 // `break-search --keep-turn` at x1: kept 96.8 % [95.9, 97.5] of 2000 fresh racks x noise draws
 // (thesis 4.1 (a): 99.7 %), an object ball down on 79.6 % (53.8 %), 72.6 % of the balls left out
 // of any cluster (56.9 %). Off the break, `eval offbreak --player jpool --noise 1`, 1000 games
-// on seeds 1919, 2929 and 3939: 883 won against 845 with the sampled choice of the other breaks.
+// on seeds 1919, 2929 and 3939: 883 won against 845 with the sampled choice of the other breaks;
+// at x2, 400 games on seeds 1919 and 2020: 202 against 168.
 StoredBreak runoutAtFullNoise() {
   StoredBreak s =
       found(0.9318651808163253, 1.6076579108279485, 14.313327028646238, 308.70029558226815,
@@ -131,7 +132,9 @@ const StoredBreak& storedBreak(rules::GameType type, double noise_scale) {
 
 const StoredBreak* runoutBreak(double noise_scale) {
   static const StoredBreak full = runoutAtFullNoise();
-  if (noise_scale >= 0.75 && noise_scale < 1.5) return &full;
+  // Measured better off the break at x1 and x2 (and x4); equal at x0.5, where the soft breaks
+  // keep the turn on nearly every rack and the run-out after them rarely fails.
+  if (noise_scale >= 0.75) return &full;
   return nullptr;
 }
 

@@ -32,8 +32,8 @@ const StoredBreak& storedBreak(rules::GameType type, double noise_scale);
 // the balls dropped and left out of a cluster weighed in (`break-search --keep-turn`). It keeps
 // the turn a little less often than the soft four-rail breaks of thesis table 4.1, which the
 // planner's sampled choice preferred, and leaves fewer balls, spread wider: the off-break game
-// after it is won more often (agent/planner/README.md). nullptr at a noise level where none was
-// measured better off the break; `noise_scale` as above.
+// after it is won more often (agent/planner/README.md). Searched at x1 and played from x0.75 up;
+// nullptr below, where it was not measured better off the break (`noise_scale` as above).
 const StoredBreak* runoutBreak(double noise_scale);
 
 }  // namespace ghostball::agent
