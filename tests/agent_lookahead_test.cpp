@@ -67,14 +67,7 @@ TEST_CASE("depth 2: the next shot's chance is read off the match's noise", "[age
 
 TEST_CASE("depth 2: the same seed gives the same shot, whatever the thread count",
           "[agent][planner]") {
-  physics::Rng rng(3);
-  rules::GameState s = rules::rackedState(rules::GameType::kEightBall, rng);
-  rules::GameShot brk;
-  brk.params = {0.0, 0.0, 5.0, 270.0, 6.0};
-  brk.cue_x = 0.5 * physics::kTableWidth;
-  brk.cue_y = physics::kHeadStringY;
-  physics::Simulator sim;
-  rules::executeShot(s, brk, sim, rng);
+  const rules::GameState s = planner_test::afterBreak(3);
   REQUIRE(rules::isShotRequired(s));
   const physics::Noise noise = physics::Noise::fastfiz(1.0);
   agent::planner::JPoolPlanner one(depthTwo(), 1, 42);

@@ -41,19 +41,7 @@ rules::GameState straightIn() {
   return fewBalls({0.5, 0.5}, {0.25, 0.25}, {0.8, 1.6});
 }
 
-// A mid-game position: the racked table after the default break, played without noise.
-rules::GameState afterBreak(std::uint64_t seed) {
-  physics::Rng rng(seed);
-  rules::GameState s = rules::rackedState(rules::GameType::kEightBall, rng);
-  rules::GameShot brk;
-  brk.params = {0.0, 0.0, 5.0, 270.0, 6.0};
-  brk.cue_x = 0.5 * physics::kTableWidth;
-  brk.cue_y = physics::kHeadStringY;
-  physics::Simulator sim;
-  rules::executeShot(s, brk, sim, rng);
-  return s;
-}
-
+using planner_test::afterBreak;
 using planner_test::fastParams;
 using planner_test::playNoiseless;
 

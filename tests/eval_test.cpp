@@ -402,6 +402,22 @@ TEST_CASE("eval runout plays a position file to the end of the turn", "[eval]") 
   for (int b : c.balls) CHECK(b == 0);
 }
 
+namespace {
+
+// A break search small enough for a unit test (a few seconds).
+agent::BreakSearchOptions tinyBreakSearch() {
+  agent::BreakSearchOptions o;
+  o.particles = 4;
+  o.iterations = 2;
+  o.samples = 10;
+  o.finalists = 2;
+  o.selection = 20;
+  o.validation = 60;
+  return o;
+}
+
+}  // namespace
+
 TEST_CASE("the stored breaks re-measured on a fresh seed lie within their confidence intervals",
           "[eval][break]") {
   physics::Simulator sim;
@@ -467,13 +483,7 @@ TEST_CASE("a four-rail break without a ball down keeps the turn but is no succes
   CHECK(plain.success.hits == kept.success.hits);
   CHECK(plain.open_balls.trials < kept.open_balls.trials);
   // The search with the kept turn as its objective finds breaks that keep it.
-  agent::BreakSearchOptions o;
-  o.particles = 4;
-  o.iterations = 2;
-  o.samples = 10;
-  o.finalists = 2;
-  o.selection = 20;
-  o.validation = 60;
+  agent::BreakSearchOptions o = tinyBreakSearch();
   o.keep_turn = true;
   o.pocket_weight = 0.2;
   const agent::BreakSearchResult r = agent::searchBreak(o);
@@ -483,13 +493,7 @@ TEST_CASE("a four-rail break without a ball down keeps the turn but is no succes
 
 TEST_CASE("the break search is deterministic and its measure tells a dead break from a live one",
           "[eval][break]") {
-  agent::BreakSearchOptions o;
-  o.particles = 4;
-  o.iterations = 2;
-  o.samples = 10;
-  o.finalists = 2;
-  o.selection = 20;
-  o.validation = 60;
+  agent::BreakSearchOptions o = tinyBreakSearch();
   const agent::BreakSearchResult a = agent::searchBreak(o);
   const agent::BreakSearchResult b = agent::searchBreak(o);
   CHECK(a.best.params == b.best.params);

@@ -1,7 +1,9 @@
-// Shared by the planner tests (agent_planner_test.cpp, nine_ball_play_test.cpp): a planner cheap
-// enough for a unit test, and a shot played on a state without noise.
+// Shared by the planner tests (agent_planner_test.cpp, agent_lookahead_test.cpp,
+// nine_ball_play_test.cpp): a planner cheap enough for a unit test, a mid-game position, and a
+// shot played on a state without noise.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <utility>
 
@@ -12,6 +14,21 @@
 #include "rules/game.h"
 
 namespace planner_test {
+
+// A mid-game position: the racked 8-ball table after FastFiz's default break, played without
+// noise (the rack's dither drawn from `seed`).
+inline ghostball::rules::GameState afterBreak(std::uint64_t seed) {
+  using namespace ghostball;
+  physics::Rng rng(seed);
+  rules::GameState s = rules::rackedState(rules::GameType::kEightBall, rng);
+  rules::GameShot brk;
+  brk.params = {0.0, 0.0, 5.0, 270.0, 6.0};
+  brk.cue_x = 0.5 * physics::kTableWidth;
+  brk.cue_y = physics::kHeadStringY;
+  physics::Simulator sim;
+  rules::executeShot(s, brk, sim, rng);
+  return s;
+}
 
 inline ghostball::agent::planner::PlannerParams fastParams() {
   ghostball::agent::planner::PlannerParams p;

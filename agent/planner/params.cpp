@@ -138,7 +138,7 @@ void validate(const PlannerParams& p, const std::string& source) {
   for (double v : p.speeds) need(v > 0.0 && v <= 10.0, "speeds", "each in (0, 10] m/s");
   for (double b : p.spins) need(b >= -0.9 && b <= 0.9, "spins", "each in [-0.9, 0.9] radii");
   for (double a : p.sides) need(a >= -0.9 && a <= 0.9, "sides", "each in [-0.9, 0.9] radii");
-  need(p.breaks.size() % 7 == 0 || p.breaks == std::vector<double>{0.0}, "breaks",
+  need(namesBreaks(p) || p.breaks == std::vector<double>{0.0}, "breaks",
        "7 numbers per break (a, b, theta, phi, v, x, y), or [0] for the stored ones");
 }
 
@@ -152,6 +152,10 @@ PlannerParams nineBallParams(const PlannerParams& p) {
   n.position_targets = p.nine_position_targets;
   n.speeds = p.nine_speeds;
   return n;
+}
+
+bool namesBreaks(const PlannerParams& p) {
+  return !p.breaks.empty() && p.breaks.size() % 7 == 0;
 }
 
 PlannerParams wideParams(const PlannerParams& p) {

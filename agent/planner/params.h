@@ -67,7 +67,8 @@ struct PlannerParams {
   int sweep_below = 4;          // fewer aimed pots than this: also sweep φ for pots (safety.h)
   int sweep_variants = 8;       // sweep pots entering the first round
   // The 8-ball break (break_choice.h): the breaks to sample, 7 numbers each (a mm, b mm, θ °,
-  // φ °, V0 m/s, cue x m, y m), in place of the stored ones; a single 0: the stored ones.
+  // φ °, V0 m/s, cue x m, y m), in place of the stored ones; a single 0: the stored ones
+  // (namesBreaks).
   std::vector<double> breaks{0.0};
   // The stored run-out break alone where one was measured for the game's noise (stored_break.h);
   // false, or at other noise levels: the stored breaks of every level and table 4.1's compete.
@@ -142,6 +143,8 @@ struct PlannerParams {
 PlannerParams nineBallParams(const PlannerParams& p);
 // The parameters of a hard position's second search: `p` with its wide_* fields in force.
 PlannerParams wideParams(const PlannerParams& p);
+// Whether `p.breaks` names breaks to play (7 numbers each) rather than the stored ones ([0]).
+bool namesBreaks(const PlannerParams& p);
 
 nlohmann::json paramsToJson(const PlannerParams& p);
 // Throws std::invalid_argument naming `source` and the offending key.
