@@ -154,12 +154,18 @@ start_dockerd() {
   return 1
 }
 
+# Diagnostics only, so it never fails a step: the match's containers (by the compose project's
+# label; a `run --rm` container still being removed by the daemon has no logs to read, which
+# once failed "compose down" with "configured logging driver does not support reading").
 save_container_logs() {
   local c name
-  for c in $(timeout 20 "$docker_cli" ps -aq 2>/dev/null); do
-    name="$(timeout 10 "$docker_cli" inspect -f '{{.Name}}' "$c" | tr -d /)"
-    timeout 30 "$docker_cli" logs "$c" >"$logs/$name.log" 2>&1
+  for c in $(timeout 20 "$docker_cli" ps -aq --filter "label=com.docker.compose.project=$project" 2>/dev/null); do
+    name="$(timeout 10 "$docker_cli" inspect -f '{{.Name}}' "$c" 2>/dev/null | tr -d /)" || true
+    [ -n "$name" ] || continue
+    timeout 30 "$docker_cli" logs "$c" >"$logs/$name.log" 2>&1 ||
+      echo "docker-smoke: no logs from $name (exit $?)" >>"$logs/$name.log"
   done
+  return 0
 }
 
 cleanup() {
