@@ -103,7 +103,7 @@ TEST_CASE("jpool: successive halving prefers the easy shot to a long thin cut",
   const physics::Vec2 one{0.25, 0.25};
   const rules::GameState easy_state = fewBalls({0.5, 0.5}, one, {0.9, 2.0});
   const PlannerParams params = fastParams();
-  const agent::planner::Evaluator evaluator(params, easy_state);
+  const agent::planner::Evaluator evaluator(params, easy_state, physics::Noise::fastfiz(1.0));
   agent::planner::Scratch scratch;
   agent::shots::Shot easy;
   easy.ball = 1;
@@ -429,4 +429,35 @@ TEST_CASE("jpool breaks with the run-out break from x1 up, and with the breaks i
     CHECK(s.cue_x == 0.756);
     CHECK(s.cue_y == 1.808);
   }
+}
+
+TEST_CASE("jpool: term A's sigma follows the game's noise within its clamp", "[agent][planner]") {
+  // A cue ball at a long cut on ball 1 (SW corner): a narrow next shot, A strictly inside (0, 1).
+  const physics::Vec2 cue{1.0, 2.1};
+  const rules::GameState s = fewBalls(cue, {0.25, 0.25}, {0.5, 1.5});
+  const std::uint32_t mask = agent::shots::ballBit(1);
+  agent::planner::Scratch scratch;
+  const auto termA = [&](double sigma_deg, double min_scale, double max_scale, double noise) {
+    PlannerParams p = fastParams();
+    p.position_sigma_deg = sigma_deg;
+    p.position_sigma_min_scale = min_scale;
+    p.position_sigma_max_scale = max_scale;
+    const agent::planner::Evaluator e(p, s, physics::Noise::fastfiz(noise));
+    return e.position(s.table, cue, mask, scratch);
+  };
+  const double x1 = termA(0.3, 1.0, 1.0, 1.0);
+  INFO("A at x1 " << x1);
+  REQUIRE(x1 > 0.05);
+  REQUIRE(x1 < 0.95);
+  // Clamped to [1, 1]: the fixed sigma of before, whatever the noise.
+  CHECK(termA(0.3, 1.0, 1.0, 2.0) == x1);
+  CHECK(termA(0.3, 1.0, 1.0, 0.0) == x1);
+  // Scaled: at x2 the sigma is twice x1's, exactly the x1 term of a doubled sigma.
+  const double x2 = termA(0.3, 1.0, 4.0, 2.0);
+  CHECK(x2 == termA(0.6, 1.0, 1.0, 1.0));
+  CHECK(x2 < x1);
+  CHECK(termA(0.3, 1.0, 4.0, 4.0) < x2);
+  CHECK(termA(0.3, 1.0, 4.0, 8.0) == termA(0.3, 1.0, 4.0, 4.0));  // the clamp's top
+  CHECK(termA(0.3, 1.0, 4.0, 0.0) == x1);                         // and its floor
+  CHECK(termA(0.3, 0.5, 4.0, 0.5) > x1);                          // a lower floor: x0.5 is surer
 }

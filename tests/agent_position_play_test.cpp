@@ -72,7 +72,7 @@ TEST_CASE(
   for (const rules::GameState& s : cli::generatePositions(30, 7)) {
     if (rules::isPositionRequired(s)) continue;
     const std::uint32_t targets = agent::planner::targetMask(s);
-    const agent::planner::Evaluator evaluator(params, s);
+    const agent::planner::Evaluator evaluator(params, s, physics::Noise::fastfiz(1.0));
     agent::position::ShapeZones zones;
     agent::position::ShapeZoneOptions zo;
     zo.pocketable = targets | agent::shots::ballBit(physics::kEightBall);

@@ -194,9 +194,7 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
                              Time deadline, std::uint64_t seed) {
   std::vector<Variant> variants;
   std::vector<rules::GameState> placed;
-  // The game's noise as a multiple of E_FastFiz (φ's σ stands for all five).
-  const double noise_scale = noise.sigma.phi / physics::kFastFizSigmas.phi;
-  breakVariants(state, variants, placed, scratch_[0], noise_scale, params_);
+  breakVariants(state, variants, placed, scratch_[0], noiseScale(noise), params_);
   Plan p;
   p.kind = "break";
   p.place_cue = true;
@@ -212,7 +210,7 @@ Plan JPoolPlanner::planBreak(const rules::GameState& state, const physics::Noise
     if (auto legal = legalParams(t, p.shot.params, p.shot.params.theta)) p.shot.params = *legal;
     return p;
   }
-  const Evaluator evaluator(*active_, state);
+  const Evaluator evaluator(*active_, state, noise);
   const Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_,
                                                   scratch_, seed, deadline);
   takeSelection(p, variants, sel);
@@ -260,7 +258,7 @@ Plan JPoolPlanner::planFirstShot(const rules::GameState& state, const physics::N
   const double play_worth = play.kind == "pot" ? play.success : 0.0;
   if (play_worth >= active_->push_out_play_min) return play;
   const int own = std::popcount(objectBallMask(state.table));
-  const Evaluator evaluator(*active_, state);
+  const Evaluator evaluator(*active_, state, noise);
   const PushOut push = searchPushOut(state, noise, evaluator, pool_, scratch_, seed,
                                      shotDeadline(clock, own, *active_));
   if (push.value <= play_worth) return play;
@@ -341,7 +339,7 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
     placed.push_back(state);
   }
   if (placed.empty()) return fallback(state);
-  const Evaluator evaluator(P, state);
+  const Evaluator evaluator(P, state, noise);
 
   // Candidates per placement (a placement's share shrinks so ball in hand costs about as much
   // as a normal shot).

@@ -30,7 +30,7 @@ NextShot bestNextShot(const rules::GameState& next, const PlannerParams& params,
   const std::vector<shots::Shot>& shots =
       scratch.generator.generate(next.table, candidateOptions(params, next));
 
-  const Evaluator inner(params, next);
+  const Evaluator inner(params, next, noise);
   AimInput in;
   in.placed = &next;
   in.evaluator = &inner;

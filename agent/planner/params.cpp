@@ -27,6 +27,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("value_foul", p.value_foul);
   f("value_lost_turn", p.value_lost_turn);
   f("position_sigma_deg", p.position_sigma_deg);
+  f("position_sigma_min_scale", p.position_sigma_min_scale);
+  f("position_sigma_max_scale", p.position_sigma_max_scale);
   f("max_candidates", p.max_candidates);
   f("max_object_balls", p.max_object_balls);
   f("allow_rails", p.allow_rails);
@@ -126,6 +128,9 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.wide_max_variants >= 1, "wide_max_variants", "must be at least 1");
   need(p.placements >= 1, "placements", "must be at least 1");
   need(p.position_sigma_deg > 0.0, "position_sigma_deg", "must be positive");
+  need(p.position_sigma_min_scale > 0.0, "position_sigma_min_scale", "must be positive");
+  need(p.position_sigma_max_scale >= p.position_sigma_min_scale, "position_sigma_max_scale",
+       "must not be below position_sigma_min_scale");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
   need(p.max_shot_seconds > 0.0, "max_shot_seconds", "must be positive");
   need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");

@@ -40,7 +40,12 @@ struct PlannerParams {
   double value_lost_turn = 0.0;
   // A = erf(m / (√2·σ)) for the next direct shot's margin m: the chance that an aiming error of
   // deviation σ (degrees) stays inside the margin, a stand-in for the next shot's success.
+  // σ is position_sigma_deg at E_FastFiz ×1 and follows the game's noise K (noiseScale): σ =
+  // position_sigma_deg · clamp(K, position_sigma_min_scale, position_sigma_max_scale), so at ×2
+  // a narrow next shot is worth what it is there (1 and 1: the fixed σ of before).
   double position_sigma_deg = 0.3;
+  double position_sigma_min_scale = 1.0;
+  double position_sigma_max_scale = 4.0;
 
   // --- Aiming (§3.3) ---
   int max_candidates = 10;       // step-tree shots taken (easiest first)

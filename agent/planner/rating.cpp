@@ -101,8 +101,17 @@ std::uint32_t targetMask(const rules::GameState& s) {
   return targetMask(s.game_type, s.table, s.open_table, s.solids);
 }
 
-Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before)
-    : params_(params), game_(before.game_type) {
+double noiseScale(const physics::Noise& noise) {
+  return noise.sigma.phi / physics::kFastFizSigmas.phi;
+}
+
+Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before,
+                     const physics::Noise& noise)
+    : params_(params),
+      game_(before.game_type),
+      position_sigma_deg_(params.position_sigma_deg * std::clamp(noiseScale(noise),
+                                                                 params.position_sigma_min_scale,
+                                                                 params.position_sigma_max_scale)) {
   const shots::Obstacles obstacles = shots::obstaclesOf(before.table);
   for (const Ball& b : before.table) {
     if (b.id >= physics::kMaxBalls) continue;
@@ -139,7 +148,7 @@ double Evaluator::position(const physics::TableState& table, Vec2 cue, std::uint
   scratch.rater.reset(table, o);
   const position::PixelCell c = scratch.rater.rate(cue);
   if (c.margin_deg <= 0.0f) return 0.0;
-  return std::erf(c.margin_deg / (std::numbers::sqrt2 * params_.position_sigma_deg));
+  return std::erf(c.margin_deg / (std::numbers::sqrt2 * position_sigma_deg_));
 }
 
 Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameShot& shot,

@@ -17,6 +17,7 @@
 #include "agent/position/shape_zones.h"
 #include "agent/shots/geometry.h"
 #include "agent/shots/step_tree.h"
+#include "physics/noise.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
@@ -67,10 +68,15 @@ std::uint32_t nextLowestMask(const physics::TableState& table);
 // centre line sampled across the ball's width, every other ball in play an obstacle).
 bool hooked(const physics::TableState& table, physics::Vec2 cue, physics::BallId ball);
 
+// The game's noise as a multiple of E_FastFiz (φ's σ stands for all five; 0 without noise).
+double noiseScale(const physics::Noise& noise);
+
 class Evaluator {
  public:
-  // `before`: the state the decision is made on (its ball difficulties feed term F).
-  Evaluator(const PlannerParams& params, const rules::GameState& before);
+  // `before`: the state the decision is made on (its ball difficulties feed term F); `noise`:
+  // the game's, which sets term A's σ (params.h).
+  Evaluator(const PlannerParams& params, const rules::GameState& before,
+            const physics::Noise& noise);
 
   // Simulates `executed` (the shot's parameters, noise already applied) from `placed` (the
   // state prepareShot left for `shot`) and rates the result from the shooter's side.
@@ -89,6 +95,7 @@ class Evaluator {
 
   const PlannerParams& params_;
   rules::GameType game_;
+  double position_sigma_deg_;                        // term A's σ under this game's noise
   std::array<double, physics::kMaxBalls> before_{};  // difficulty per ball id before the shot
   std::array<physics::Vec2, physics::kMaxBalls> before_pos_{};
 };
