@@ -458,6 +458,9 @@ TEST_CASE("jpool: term A's sigma follows the game's noise within its clamp", "[a
   CHECK(x2 < x1);
   CHECK(termA(0.3, 1.0, 4.0, 4.0) < x2);
   CHECK(termA(0.3, 1.0, 4.0, 8.0) == termA(0.3, 1.0, 4.0, 4.0));  // the clamp's top
-  CHECK(termA(0.3, 1.0, 4.0, 0.0) == x1);                         // and its floor
+  CHECK(termA(0.3, 1.0, 4.0, 0.5) == x1);                         // and its floor
   CHECK(termA(0.3, 0.5, 4.0, 0.5) > x1);                          // a lower floor: x0.5 is surer
+  CHECK(termA(0.3, 0.5, 4.0, 0.25) == termA(0.3, 0.5, 4.0, 0.5));
+  // Without noise there is no aiming error to model: the x1 sigma, whatever the floor.
+  CHECK(termA(0.3, 0.5, 4.0, 0.0) == x1);
 }

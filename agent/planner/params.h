@@ -42,9 +42,10 @@ struct PlannerParams {
   // deviation σ (degrees) stays inside the margin, a stand-in for the next shot's success.
   // σ is position_sigma_deg at E_FastFiz ×1 and follows the game's noise K (noiseScale): σ =
   // position_sigma_deg · clamp(K, position_sigma_min_scale, position_sigma_max_scale), so at ×2
-  // a narrow next shot is worth what it is there (1 and 1: the fixed σ of before).
+  // a narrow next shot is worth what it is there; without noise, the ×1 σ (1 and 1: the fixed σ
+  // of before).
   double position_sigma_deg = 0.3;
-  double position_sigma_min_scale = 1.0;
+  double position_sigma_min_scale = 0.5;
   double position_sigma_max_scale = 4.0;
 
   // --- Aiming (§3.3) ---
@@ -104,8 +105,9 @@ struct PlannerParams {
   // A hard position (issue 19 part 1: widen what is aimed where the losses are): when the best
   // shot found keeps the turn in under `widen_below` of its samples (0: never), the 8-ball shot
   // is searched again with the wide_* fields in place of max_candidates, max_variants, sides and
-  // speeds, and the better of the two estimates is played.
-  double widen_below = 0.0;
+  // speeds, and the better of the two estimates is played. 0.8: at ×2 off-break 474/800 against
+  // 445/800 without it; at ×1 it changed 1 game in 200 (agent/planner/README.md).
+  double widen_below = 0.8;
   int wide_max_candidates = 20;
   int wide_max_variants = 96;
   std::vector<double> wide_sides{-0.3, 0.0, 0.3};

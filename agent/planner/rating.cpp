@@ -105,13 +105,19 @@ double noiseScale(const physics::Noise& noise) {
   return noise.sigma.phi / physics::kFastFizSigmas.phi;
 }
 
+double positionSigmaScale(const PlannerParams& params, const physics::Noise& noise) {
+  const double k = noiseScale(noise);
+  // Without noise there is no aiming error to model: A then rates position as at x1, where its
+  // sigma was tuned (x0 over 200 games: 199 with this, 197 with the x0.5 sigma).
+  if (k <= 0.0) return 1.0;
+  return std::clamp(k, params.position_sigma_min_scale, params.position_sigma_max_scale);
+}
+
 Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before,
                      const physics::Noise& noise)
     : params_(params),
       game_(before.game_type),
-      position_sigma_deg_(params.position_sigma_deg * std::clamp(noiseScale(noise),
-                                                                 params.position_sigma_min_scale,
-                                                                 params.position_sigma_max_scale)) {
+      position_sigma_deg_(params.position_sigma_deg * positionSigmaScale(params, noise)) {
   const shots::Obstacles obstacles = shots::obstaclesOf(before.table);
   for (const Ball& b : before.table) {
     if (b.id >= physics::kMaxBalls) continue;

@@ -71,6 +71,9 @@ bool hooked(const physics::TableState& table, physics::Vec2 cue, physics::BallId
 // The game's noise as a multiple of E_FastFiz (φ's σ stands for all five; 0 without noise).
 double noiseScale(const physics::Noise& noise);
 
+// Term A's σ over position_sigma_deg for this noise (params.h).
+double positionSigmaScale(const PlannerParams& params, const physics::Noise& noise);
+
 class Evaluator {
  public:
   // `before`: the state the decision is made on (its ball difficulties feed term F); `noise`:
