@@ -49,12 +49,29 @@ std::string readFile(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::filesystem::path tempFile(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() /
-                 ("ghostball_eval_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(p) << text;
-  return p;
-}
+// A file in the temp directory, removed when it goes out of scope (a failed REQUIRE included),
+// so runs of the suite leave nothing behind.
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& text)
+      : path_(std::filesystem::temp_directory_path() /
+              ("ghostball_eval_" + std::to_string(::getpid()) + "_" + name)) {
+    std::ofstream(path_) << text;
+  }
+  TempFile(TempFile&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  TempFile& operator=(TempFile&&) = delete;
+  ~TempFile() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::string string() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
 
 // A player that thinks longer than any clock the test gives it.
 class SlowPlayer final : public agent::Player {
@@ -124,27 +141,27 @@ nlohmann::json computedPart(const std::string& text) {
 
 TEST_CASE("eval --shard: the merged shards are the unsharded run, game for game", "[eval]") {
   const std::string run_flags = "eval offbreak --player greedy --games 6 --seed 11 --no-progress";
-  const auto full = tempFile("full.json", "");
+  const TempFile full("full.json", "");
   REQUIRE(run(kCli + run_flags + " --json " + full.string()).status == 0);
-  std::vector<std::filesystem::path> shards;
+  std::vector<TempFile> shards;
   std::string shard_args;
   for (int k = 0; k < 3; ++k) {
-    shards.push_back(tempFile("shard" + std::to_string(k) + ".json", ""));
+    shards.emplace_back("shard" + std::to_string(k) + ".json", "");
     const Run r = run(kCli + run_flags + " --shard " + std::to_string(k) + "/3 --json " +
                       shards.back().string());
     INFO(r.output);
     REQUIRE(r.status == 0);
     shard_args += " " + shards.back().string();
   }
-  const auto merged = tempFile("merged.json", "");
+  const TempFile merged("merged.json", "");
   const Run m = run(kCli + "eval merge" + shard_args + " --json " + merged.string());
   INFO(m.output);
   REQUIRE(m.status == 0);
   CHECK(m.output.find("6 games") != std::string::npos);
-  const nlohmann::json want = computedPart(readFile(full));
-  CHECK(computedPart(readFile(merged)) == want);
+  const nlohmann::json want = computedPart(readFile(full.path()));
+  CHECK(computedPart(readFile(merged.path())) == want);
   // Shard 1/3 played games 1 and 4, each exactly as the full run played it.
-  const nlohmann::json one = computedPart(readFile(shards[1]));
+  const nlohmann::json one = computedPart(readFile(shards[1].path()));
   REQUIRE(one.at("per_game").size() == 2);
   CHECK(one["per_game"][0] == want["per_game"][1]);
   CHECK(one["per_game"][1] == want["per_game"][4]);
@@ -353,9 +370,8 @@ TEST_CASE("runout: a bad line in a positions file is named by its number", "[eva
   CHECK_THROWS_WITH(cli::parsePositions(rules::formatGameState(win), "w.txt"),
                     Catch::Contains("w.txt:1:") && Catch::Contains("does not require a shot"));
 
-  const auto path = tempFile("bad_positions.txt", text);
+  const TempFile path("bad_positions.txt", text);
   const Run r = run(kCli + "eval runout --no-progress --positions " + path.string());
-  std::filesystem::remove(path);
   INFO(r.output);
   CHECK(r.status == 2);
   CHECK(r.output.find(path.string() + ":3: not a FastFiz GameState string") != std::string::npos);
