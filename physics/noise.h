@@ -50,6 +50,9 @@ struct Noise {
     return shot;
   }
 
+  // True when applying it leaves every shot as it is (kNone, or Gaussian with every σ zero).
+  constexpr bool isZero() const { return kind == Kind::kNone || sigma == NoiseSigmas{}; }
+
   constexpr bool operator==(const Noise&) const = default;
 };
 

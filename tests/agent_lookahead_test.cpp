@@ -15,6 +15,7 @@
 #include "physics/simulator.h"
 #include "planner_test_support.h"
 #include "rules/game.h"
+#include "rules/game_codec.h"
 
 using namespace ghostball;
 using agent::Clock;
@@ -163,4 +164,52 @@ TEST_CASE("depth 2: of two safeties it plays the one a real opponent pots less a
   CHECK(la.best == 1);
   REQUIRE(la.opponent_chance.size() == 2);
   CHECK(la.opponent_chance[0] > la.opponent_chance[1]);
+}
+
+TEST_CASE("depth 2 without noise: the shot chosen leaves a shot to play next", "[agent][planner]") {
+  // Off-break at x0, seed 1919, game 107, before shot 6: the depth-1 choice pocketed the 4 and
+  // left the cue ball with no straight-in shot and no pot (the game's one loss over 200).
+  const auto parsed = rules::parseGameState(
+      "1 0 599.412 600 1 16 0.028575 1 0 0.25944656453303738264 1.7477847304736684464 "
+      "0.028574999999999999706 6 1 0.028575000000000190525 1.0899474444352375002 "
+      "0.028574999999999999706 6 2 0.02857499999999991297 1.1277453882353420944 "
+      "0.028574999999999999706 8 3 1.0870491711937271262 2.1585940828757528287 "
+      "0.028574999999999999706 1 4 0.12717633734893751818 2.0194787780359253482 "
+      "0.028574999999999999706 1 5 0.61381794212769724695 0.031380647399830298439 "
+      "0.028574999999999999706 6 6 0.028575000000000072564 1.1180631613782003875 "
+      "0.028574999999999999706 5 7 0.04498083337465971776 0.061375912555860535902 "
+      "0.028574999999999999706 1 8 0.31641746146742821821 0.032267228283743981665 "
+      "0.028574999999999999706 1 9 0.56800226613976778633 0.46432627539856469179 "
+      "0.028574999999999999706 10 10 1.0414922338295657944 0.031848979760085827095 "
+      "0.028574999999999999706 8 11 1.0659332841808593084 2.1797099698886177599 "
+      "0.028574999999999999706 1 12 0.54942351315354442942 0.045643274756968665873 "
+      "0.028574999999999999706 10 13 1.0855767016161175231 0.075933447546637750092 "
+      "0.028574999999999999706 10 14 1.0763287888329087227 0.066685534763429046845 "
+      "0.028574999999999999706 7 15 0.045939080858940425922 2.1755823349284200141  0 1");
+  REQUIRE(parsed.ok());
+  const rules::GameState& s = parsed.value();
+  REQUIRE(rules::isShotRequired(s));
+  // Two shots played by the planner without noise, each judged by the rules: does the turn last?
+  const auto two_shots = [&](const PlannerParams& params) {
+    agent::planner::JPoolPlanner planner(params, 1, 1);
+    rules::GameState t = s;
+    int kept = 0, searched = 0;
+    for (int shot = 0; shot < 2; ++shot) {
+      const agent::planner::Plan p = planner.plan(t, physics::Noise::none(), Clock::unlimited());
+      searched += p.lookahead_outcomes;
+      const rules::ShotReport r = planner_test::playNoiseless(t, p.shot);
+      if (!r.simulated() || r.verdict.foul || r.verdict.switch_sides) break;
+      ++kept;
+    }
+    return std::make_pair(kept, searched);
+  };
+  PlannerParams depth_one;
+  depth_one.noiseless_finalists = 0;
+  const auto [kept_before, searched_before] = two_shots(depth_one);
+  CHECK(searched_before == 0);
+  CHECK(kept_before == 1);  // the 4 goes down, and then there is no pot
+
+  const auto [kept_now, searched_now] = two_shots(PlannerParams{});
+  CHECK(searched_now > 0);
+  CHECK(kept_now == 2);
 }

@@ -101,12 +101,24 @@ double nextShotChance(const rules::GameState& next, const PlannerParams& params,
   return chance;
 }
 
+PlannerParams noiselessLookahead(const PlannerParams& params) {
+  PlannerParams exact = params;
+  exact.lookahead_finalists = params.noiseless_finalists;
+  exact.lookahead_outcomes = 1;
+  exact.lookahead_samples = 1;
+  return exact;
+}
+
 Lookahead lookAhead(const std::vector<Variant>& variants,
                     const std::vector<rules::GameState>& placed, const Selection& sel,
-                    const PlannerParams& params, const physics::Noise& noise, WorkerPool& pool,
+                    const PlannerParams& configured, const physics::Noise& noise, WorkerPool& pool,
                     std::vector<Scratch>& scratch, std::uint64_t seed,
                     std::chrono::steady_clock::time_point deadline) {
   Lookahead out;
+  const bool exact = noise.isZero() && configured.noiseless_finalists >= 2;
+  PlannerParams exact_params;
+  if (exact) exact_params = noiselessLookahead(configured);
+  const PlannerParams& params = exact ? exact_params : configured;
   if (params.lookahead_finalists < 2 || params.lookahead_outcomes < 1 || sel.best < 0) return out;
   const Variant& chosen = variants[static_cast<std::size_t>(sel.best)];
   if (expired(deadline)) return out;

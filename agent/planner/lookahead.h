@@ -37,9 +37,13 @@ struct Lookahead {
   int outcomes = 0;                     // outcomes searched one level deeper
 };
 
+// `params` as depth 2 runs them without noise: `noiseless_finalists` finalists, one outcome each,
+// one sample per next shot (every sample would be the same).
+PlannerParams noiselessLookahead(const PlannerParams& params);
+
 // Re-ranks the selection's finalists by their depth-2 score (see above). Runs only when
-// lookahead_finalists > 1 and the deadline has not passed; a deadline that cuts it short leaves
-// the depth-1 choice (best −1).
+// lookahead_finalists > 1 (without noise: noiseless_finalists > 1, noiselessLookahead) and the
+// deadline has not passed; a deadline that cuts it short leaves the depth-1 choice (best −1).
 Lookahead lookAhead(const std::vector<Variant>& variants,
                     const std::vector<rules::GameState>& placed, const Selection& sel,
                     const PlannerParams& params, const physics::Noise& noise, WorkerPool& pool,

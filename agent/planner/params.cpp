@@ -51,6 +51,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("runout_break", p.runout_break);
   f("common_noise", p.common_noise);
   f("lookahead_finalists", p.lookahead_finalists);
+  f("noiseless_finalists", p.noiseless_finalists);
   f("lookahead_outcomes", p.lookahead_outcomes);
   f("lookahead_candidates", p.lookahead_candidates);
   f("lookahead_speeds", p.lookahead_speeds);
@@ -63,6 +64,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("wide_max_candidates", p.wide_max_candidates);
   f("wide_max_variants", p.wide_max_variants);
   f("wide_sides", p.wide_sides);
+  f("wide_spins", p.wide_spins);
   f("wide_speeds", p.wide_speeds);
   f("placements", p.placements);
   f("keep_shooting_min", p.keep_shooting_min);
@@ -120,6 +122,7 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.sweep_below >= 0, "sweep_below", "must not be negative");
   need(p.sweep_variants >= 0, "sweep_variants", "must not be negative");
   need(p.lookahead_finalists >= 0, "lookahead_finalists", "must not be negative");
+  need(p.noiseless_finalists >= 0, "noiseless_finalists", "must not be negative");
   need(p.lookahead_outcomes >= 1, "lookahead_outcomes", "must be at least 1");
   need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
   need(p.lookahead_samples >= 1, "lookahead_samples", "must be at least 1");
@@ -168,6 +171,7 @@ PlannerParams wideParams(const PlannerParams& p) {
   w.max_candidates = p.wide_max_candidates;
   w.max_variants = p.wide_max_variants;
   w.sides = p.wide_sides;
+  w.spins = p.wide_spins;
   w.speeds = p.wide_speeds;
   return w;
 }

@@ -92,6 +92,10 @@ struct PlannerParams {
   // Only while the shooter has at most `lookahead_max_balls` legal balls (the 8 included; an
   // open table's are all 15).
   int lookahead_finalists = 0;
+  // Without noise every sample of a variant is the same shot, so depth 2 is exact with one
+  // outcome per finalist and one sample per next shot, and cheap: it then runs over the best
+  // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot.
+  int noiseless_finalists = 8;
   int lookahead_outcomes = 8;
   int lookahead_candidates = 3;
   std::vector<double> lookahead_speeds{1.8, 2.6};
@@ -104,13 +108,14 @@ struct PlannerParams {
   double lambda_opponent = 30.0;
   // A hard position (issue 19 part 1: widen what is aimed where the losses are): when the best
   // shot found keeps the turn in under `widen_below` of its samples (0: never), the 8-ball shot
-  // is searched again with the wide_* fields in place of max_candidates, max_variants, sides and
-  // speeds, and the better of the two estimates is played. 0.8: at ×2 off-break 474/800 against
-  // 445/800 without it; at ×1 it changed 1 game in 200 (agent/planner/README.md).
+  // is searched again with the wide_* fields in place of max_candidates, max_variants, sides,
+  // spins and speeds, and the better of the two estimates is played. 0.8: at ×2 off-break 474/800
+  // against 445/800 without it; at ×1 it changed 1 game in 200 (agent/planner/README.md).
   double widen_below = 0.8;
   int wide_max_candidates = 20;
   int wide_max_variants = 96;
   std::vector<double> wide_sides{-0.3, 0.0, 0.3};
+  std::vector<double> wide_spins{-0.5, 0.0, 0.5};
   std::vector<double> wide_speeds{0.8, 1.2, 1.8, 2.6, 3.6, 5.0};
 
   // --- Special situations (§4.4) ---
