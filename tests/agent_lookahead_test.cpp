@@ -168,7 +168,8 @@ TEST_CASE("depth 2: of two safeties it plays the one a real opponent pots less a
 
 TEST_CASE("depth 2 without noise: the shot chosen leaves a shot to play next", "[agent][planner]") {
   // Off-break at x0, seed 1919, game 107, before shot 6: the depth-1 choice pocketed the 4 and
-  // left the cue ball with no straight-in shot and no pot (the game's one loss over 200).
+  // left the cue ball with no straight-in shot; the next shot lost the turn (the game's one loss
+  // over 200).
   const auto parsed = rules::parseGameState(
       "1 0 599.412 600 1 16 0.028575 1 0 0.25944656453303738264 1.7477847304736684464 "
       "0.028574999999999999706 6 1 0.028575000000000190525 1.0899474444352375002 "
@@ -207,7 +208,7 @@ TEST_CASE("depth 2 without noise: the shot chosen leaves a shot to play next", "
   depth_one.noiseless_finalists = 0;
   const auto [kept_before, searched_before] = two_shots(depth_one);
   CHECK(searched_before == 0);
-  CHECK(kept_before == 1);  // the 4 goes down, and then there is no pot
+  CHECK(kept_before == 1);  // the 4 goes down, and the next shot loses the turn
 
   const auto [kept_now, searched_now] = two_shots(PlannerParams{});
   CHECK(searched_now > 0);
