@@ -10,7 +10,7 @@ target_link_libraries(ghostball_eval PUBLIC ghostball_physics ghostball_rules gh
   PRIVATE ghostball_warnings)
 
 add_library(ghostball_tools json_io.cpp conform.cpp conform_rules.cpp conform_codec.cpp oracle.cpp bench.cpp bench_planner.cpp
-  analyze.cpp plan.cpp table_svg.cpp)
+  analyze.cpp plan.cpp table_svg.cpp two_shot.cpp)
 ghostball_headers(ghostball_tools HEADERS cli/fnv1a.h)
 target_link_libraries(ghostball_tools PUBLIC ghostball_physics ghostball_rules ghostball_agent
   ghostball_eval nlohmann_json::nlohmann_json

@@ -277,6 +277,19 @@ int main(int argc, char** argv) {
   plan->add_option("--seconds", plan_o.seconds, "Thinking budget (0: the state's clock)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
+  plan->add_option("--two-shot", plan_o.two_shot,
+                   "Also audit the decision two shots deep: M noisy executions of each of the "
+                   "best-sampled variants, the full planner on every turn kept (0: off)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  plan->add_option("--two-shot-seed", plan_o.two_shot_seed,
+                   "Seed of the audit's executions (0: --seed); another value redraws them for "
+                   "the same plan")
+      ->capture_default_str();
+  plan->add_option("--two-shot-variants", plan_o.two_shot_variants,
+                   "Variants the two-shot audit covers, most sampled first")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
 

@@ -6,6 +6,7 @@
 
 #include "cli/analyze.h"
 #include "cli/json_io.h"
+#include "cli/two_shot.h"
 #include "physics/rng.h"
 #include "physics/simulator.h"
 #include "rules/game.h"
@@ -77,7 +78,16 @@ int runPlan(const PlanOptions& o, std::istream& in, std::ostream& out) {
   agent::Clock clock =
       o.seconds > 0.0 ? agent::Clock::in(o.seconds) : agent::Clock::fromState(state);
   const agent::planner::Plan plan = planner.plan(state, noise, clock);
-  out << planToJson(state, plan, o.noise).dump() << "\n";
+  nlohmann::json j = planToJson(state, plan, o.noise);
+  if (o.two_shot > 0) {
+    TwoShotOptions t;
+    t.variants = o.two_shot_variants;
+    t.executions = o.two_shot;
+    t.threads = o.threads;
+    t.seed = o.two_shot_seed != 0 ? o.two_shot_seed : o.seed;
+    j["two_shot"] = twoShotToJson(auditTwoShots(state, plan, params, noise, t));
+  }
+  out << j.dump() << "\n";
   return 0;
 }
 

@@ -291,6 +291,62 @@ TEST_CASE("ghostball plan: JSON whose shot replays to the expected state",
   CHECK_THROWS_AS(cli::runPlan(o, in, out), std::runtime_error);
 }
 
+TEST_CASE("ghostball plan --two-shot: where depth-1 values tie, the audit tells the leaves apart",
+          "[agent][planner][cli]") {
+  // Off-break at x1, seed 3939, game 293, before shot 8 (stripes; the 9 and the 10 left, then
+  // the 8): the ways of potting the 9 leave the 10 without a direct shot or with a thin one, so
+  // term A is near 0 on all of them and their mean values lie within a point; two shots deep
+  // they do not (a bank or a kick on the 10 is there from some leaves, nothing from others).
+  cli::PlanOptions o;
+  o.state =
+      "1 0 598.766 600 1 16 0.028575 1 0 0.63533213533699783859 0.10190476544736110087 "
+      "0.028574999999999999706 1 1 0.3830404319263995272 1.4853906564069545571 "
+      "0.028574999999999999706 1 2 0.91171027391541470397 1.0441974201150270307 "
+      "0.028574999999999999706 7 3 0.058286554812740698495 2.1879298088822207724 "
+      "0.028574999999999999706 1 4 1.0537454216956010367 0.65840956269832828784 "
+      "0.028574999999999999706 1 5 0.20136046103731417012 1.9539250620759769372 "
+      "0.028574999999999999706 1 6 0.48880460433678979415 0.92132190404181912857 "
+      "0.028574999999999999706 1 7 0.3914897507705141777 2.1982553036359533394 "
+      "0.028574999999999999706 1 8 0.14088879043491825405 1.0149444367956892421 "
+      "0.028574999999999999706 1 9 0.88064306776051493042 0.70622213036498260319 "
+      "0.028574999999999999706 1 10 1.0783802433261937548 0.55673262251134680856 "
+      "0.028574999999999999706 10 11 1.057853648379822209 0.048210394310342519208 "
+      "0.028574999999999999706 5 12 0.042941378490965978476 0.06341536743955425437 "
+      "0.028574999999999999706 8 13 1.0574898035293198717 2.1881534505401605273 "
+      "0.028574999999999999706 10 14 1.0536528852353306274 0.044009631165850812695 "
+      "0.028574999999999999706 5 15 0.054895082742416390076 0.051461663188103773381  0 0";
+  o.noise = 1.0;
+  o.two_shot = 8;
+  o.two_shot_variants = 4;
+  std::istringstream in;
+  std::ostringstream out;
+  REQUIRE(cli::runPlan(o, in, out) == 0);
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  REQUIRE(j["two_shot"].size() == 4);
+  int chosen = 0;
+  double value_lo = 1e9, value_hi = -1e9, twice_lo = 1.0, twice_hi = 0.0;
+  for (const nlohmann::json& r : j["two_shot"]) {
+    chosen += r["chosen"].get<bool>();
+    const double once = r["kept_once"].get<double>(), twice = r["kept_twice"].get<double>();
+    CHECK(once >= 0.0);
+    CHECK(once <= 1.0);
+    CHECK(twice <= once);  // the second shot is played only from a turn kept
+    value_lo = std::min(value_lo, r["value"].get<double>());
+    value_hi = std::max(value_hi, r["value"].get<double>());
+    twice_lo = std::min(twice_lo, twice);
+    twice_hi = std::max(twice_hi, twice);
+  }
+  CHECK(chosen == 1);  // the plan's own shot is the most sampled
+  CHECK(j["two_shot"][0]["chosen"].get<bool>());
+  CHECK(value_hi - value_lo < 1.0);
+  CHECK(twice_hi - twice_lo > 0.3);
+  // Off, the answer has no audit.
+  o.two_shot = 0;
+  std::ostringstream plain;
+  REQUIRE(cli::runPlan(o, in, plain) == 0);
+  CHECK_FALSE(nlohmann::json::parse(plain.str()).contains("two_shot"));
+}
+
 TEST_CASE("jpool: registered as a player", "[agent][planner]") {
   const std::vector<std::string> names = agent::playerNames();
   CHECK(std::find(names.begin(), names.end(), "jpool") != names.end());
@@ -463,4 +519,72 @@ TEST_CASE("jpool: term A's sigma follows the game's noise within its clamp", "[a
   CHECK(termA(0.3, 0.5, 4.0, 0.25) == termA(0.3, 0.5, 4.0, 0.5));
   // Without noise there is no aiming error to model: the x1 sigma, whatever the floor.
   CHECK(termA(0.3, 0.5, 4.0, 0.0) == x1);
+}
+
+TEST_CASE("jpool: term A sees banks and kicks where no direct shot is left", "[agent][planner]") {
+  // Off-break at x1, seed 3939, game 293, before shot 8: two leaves of the planner's variants
+  // (stripes; the 10 is the last ball of the group, tight on the east rail). From neither does
+  // the 10 have a direct shot, so A was 0 on both and the choice between them blind; from the
+  // second a bank into the SW corner is there. The game chose a leave like the first and lost.
+  const auto parse = [](const char* text) {
+    const auto parsed = rules::parseGameState(text);
+    REQUIRE(parsed.ok());
+    return parsed.value();
+  };
+  const rules::GameState nothing = parse(
+      "1 0 598.766 600 1 16 0.028575 1 0 0.92119729252828896904 1.0083538653845447453 "
+      "0.028574999999999999706 1 1 0.3830404319263995272 1.4853906564069545571 "
+      "0.028574999999999999706 1 2 0.91751625896908739488 1.1616140842587647786 "
+      "0.028574999999999999706 7 3 0.058286554812740698495 2.1879298088822207724 "
+      "0.028574999999999999706 1 4 1.0537454216956010367 0.65840956269832828784 "
+      "0.028574999999999999706 1 5 0.20136046103731417012 1.9539250620759769372 "
+      "0.028574999999999999706 1 6 0.48880460433678979415 0.92132190404181912857 "
+      "0.028574999999999999706 1 7 0.3914897507705141777 2.1982553036359533394 "
+      "0.028574999999999999706 1 8 0.14088879043491825405 1.0149444367956892421 "
+      "0.028574999999999999706 9 9 1.087425000000000086 1.124745730653380571 "
+      "0.028574999999999999706 1 10 1.0783802433261937548 0.55673262251134680856 "
+      "0.028574999999999999706 10 11 1.057853648379822209 0.048210394310342519208 "
+      "0.028574999999999999706 5 12 0.042941378490965978476 0.06341536743955425437 "
+      "0.028574999999999999706 8 13 1.0574898035293198717 2.1881534505401605273 "
+      "0.028574999999999999706 10 14 1.0536528852353306274 0.044009631165850812695 "
+      "0.028574999999999999706 5 15 0.054895082742416390076 0.051461663188103773381  0 0");
+  const rules::GameState bank = parse(
+      "1 0 598.766 600 1 16 0.028575 1 0 0.56227248447767186335 0.54909259770719454075 "
+      "0.028574999999999999706 1 1 0.3830404319263995272 1.4853906564069545571 "
+      "0.028574999999999999706 1 2 0.91171027391541470397 1.0441974201150270307 "
+      "0.028574999999999999706 7 3 0.058286554812740698495 2.1879298088822207724 "
+      "0.028574999999999999706 1 4 1.0537454216956010367 0.65840956269832828784 "
+      "0.028574999999999999706 1 5 0.20136046103731417012 1.9539250620759769372 "
+      "0.028574999999999999706 1 6 0.48880460433678979415 0.92132190404181912857 "
+      "0.028574999999999999706 1 7 0.3914897507705141777 2.1982553036359533394 "
+      "0.028574999999999999706 1 8 0.14088879043491825405 1.0149444367956892421 "
+      "0.028574999999999999706 9 9 1.087425000000000086 1.1156911560252729121 "
+      "0.028574999999999999706 1 10 1.0783802433261937548 0.55673262251134680856 "
+      "0.028574999999999999706 10 11 1.057853648379822209 0.048210394310342519208 "
+      "0.028574999999999999706 5 12 0.042941378490965978476 0.06341536743955425437 "
+      "0.028574999999999999706 8 13 1.0574898035293198717 2.1881534505401605273 "
+      "0.028574999999999999706 10 14 1.0536528852353306274 0.044009631165850812695 "
+      "0.028574999999999999706 5 15 0.054895082742416390076 0.051461663188103773381  0 0");
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  agent::planner::Scratch scratch;
+  const auto termA = [&](const rules::GameState& s, double indirect_below) {
+    PlannerParams p;
+    p.position_indirect_below = indirect_below;
+    const agent::planner::Evaluator e(p, s, noise);
+    return e.position(s.table, s.table.find(physics::kCueBall)->pos, agent::planner::targetMask(s),
+                      scratch);
+  };
+  CHECK(termA(nothing, 0.0) == 0.0);  // direct shots only: both leaves rate the same
+  CHECK(termA(bank, 0.0) == 0.0);
+  const double with_bank = termA(bank, 0.5);
+  INFO("A of the bank leave " << with_bank);
+  CHECK(with_bank > 0.3);
+  CHECK(termA(nothing, 0.5) < 0.1);
+  // What the planner then makes from each, sampled under the same noise.
+  const auto next_success = [&](const rules::GameState& s) {
+    JPoolPlanner planner(PlannerParams{}, 1, 5);
+    return planner.plan(s, noise, Clock::unlimited()).success;
+  };
+  CHECK(next_success(bank) > 0.7);
+  CHECK(next_success(nothing) < 0.2);
 }

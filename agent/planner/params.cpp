@@ -29,6 +29,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("position_sigma_deg", p.position_sigma_deg);
   f("position_sigma_min_scale", p.position_sigma_min_scale);
   f("position_sigma_max_scale", p.position_sigma_max_scale);
+  f("position_indirect_below", p.position_indirect_below);
+  f("position_indirect_scale", p.position_indirect_scale);
   f("max_candidates", p.max_candidates);
   f("max_object_balls", p.max_object_balls);
   f("allow_rails", p.allow_rails);
@@ -134,6 +136,9 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.position_sigma_min_scale > 0.0, "position_sigma_min_scale", "must be positive");
   need(p.position_sigma_max_scale >= p.position_sigma_min_scale, "position_sigma_max_scale",
        "must not be below position_sigma_min_scale");
+  need(p.position_indirect_below >= 0.0 && p.position_indirect_below <= 1.0,
+       "position_indirect_below", "must be in [0, 1]");
+  need(p.position_indirect_scale > 0.0, "position_indirect_scale", "must be positive");
   need(p.unlimited_shot_seconds > 0.0, "unlimited_shot_seconds", "must be positive");
   need(p.max_shot_seconds > 0.0, "max_shot_seconds", "must be positive");
   need(p.reserve_seconds >= 0.0, "reserve_seconds", "must not be negative");

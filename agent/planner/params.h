@@ -47,6 +47,13 @@ struct PlannerParams {
   double position_sigma_deg = 0.3;
   double position_sigma_min_scale = 0.5;
   double position_sigma_max_scale = 4.0;
+  // Where the next direct shot rates A below `position_indirect_below`, A is also rated on the
+  // step tree's other shots from the cue ball's rest (banks, kicks, combinations: their cue
+  // margin × `position_indirect_scale`, the larger A kept). A last ball or an 8 without a direct
+  // shot from anywhere the cue ball can go rates A = 0 on every leave, so without this the
+  // choice between leaves with a 90 % bank and leaves with nothing is blind. 0: off.
+  double position_indirect_below = 0.0;
+  double position_indirect_scale = 1.0;
 
   // --- Aiming (§3.3) ---
   int max_candidates = 10;       // step-tree shots taken (easiest first)

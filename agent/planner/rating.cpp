@@ -153,8 +153,20 @@ double Evaluator::position(const physics::TableState& table, Vec2 cue, std::uint
   o.pocketable = mask;
   scratch.rater.reset(table, o);
   const position::PixelCell c = scratch.rater.rate(cue);
-  if (c.margin_deg <= 0.0f) return 0.0;
-  return std::erf(c.margin_deg / (std::numbers::sqrt2 * position_sigma_deg_));
+  const double sigma = std::numbers::sqrt2 * position_sigma_deg_;
+  const double direct = c.margin_deg > 0.0f ? std::erf(c.margin_deg / sigma) : 0.0;
+  if (direct >= params_.position_indirect_below) return direct;
+  // `table` holds the cue ball at `cue` (the callers rate a cue ball at rest on it).
+  shots::ShotOptions indirect;
+  indirect.depth = params_.max_object_balls;
+  indirect.direct = !params_.allow_rails;
+  indirect.pocketable = game_ == rules::GameType::kNineBall ? objectBallMask(table) : mask;
+  indirect.first_hit = mask;
+  indirect.min_margin_deg = params_.min_margin_deg;
+  const std::vector<shots::Shot>& shots = scratch.position_generator.generate(table, indirect);
+  if (shots.empty()) return direct;  // easiest first
+  return std::max(direct,
+                  std::erf(shots.front().margin_deg * params_.position_indirect_scale / sigma));
 }
 
 Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameShot& shot,

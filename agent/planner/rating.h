@@ -36,6 +36,9 @@ struct Scratch {
   position::CrossingZones crossings;
   position::ShapeZones zones;      // ball-in-hand placement (placement.h)
   shots::ShotGenerator generator;  // depth 2's next shots (lookahead.h)
+  // Term A's indirect shots (position_indirect_below): its own, since depth 2 rates outcomes
+  // while it holds `generator`'s shots.
+  shots::ShotGenerator position_generator;
 };
 
 // What happened in one simulated outcome.
