@@ -84,6 +84,34 @@ TEST_CASE("depth 2: the same seed gives the same shot, whatever the thread count
   CHECK(late.plan(s, noise, Clock::in(0.0)).lookahead_outcomes == 0);
 }
 
+TEST_CASE(
+    "depth 2 by the planner itself: the same seed gives the same shot, whatever the thread "
+    "count",
+    "[agent][planner]") {
+  const rules::GameState s = planner_test::afterBreak(3);
+  REQUIRE(rules::isShotRequired(s));
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  PlannerParams params = depthTwo();
+  params.lookahead_plan_samples = 24;
+  params.lookahead_plan_variants = 8;
+  agent::planner::JPoolPlanner one(params, 1, 42);
+  agent::planner::JPoolPlanner two(params, 2, 42);
+  const agent::planner::Plan a = one.plan(s, noise, Clock::unlimited());
+  const agent::planner::Plan b = two.plan(s, noise, Clock::unlimited());
+  REQUIRE(a.lookahead_outcomes > 0);
+  CHECK(a.lookahead_outcomes == b.lookahead_outcomes);
+  CHECK(a.shot.params == b.shot.params);
+  CHECK(a.shot.ball == b.shot.ball);
+  agent::planner::JPoolPlanner late(params, 1, 42);
+  CHECK(late.plan(s, noise, Clock::in(0.0)).lookahead_outcomes == 0);
+  // The planner inside plans without a depth 2 of its own.
+  const PlannerParams inner = agent::planner::secondLevelParams(params);
+  CHECK(inner.lookahead_finalists == 0);
+  CHECK(inner.noiseless_finalists == 0);
+  CHECK(inner.samples_total == 24);
+  CHECK(inner.max_variants == 8);
+}
+
 TEST_CASE("depth 2: of two safeties it plays the one a real opponent pots less after",
           "[agent][planner]") {
   // Solids have only ball 1, mid-table; the stripes' 9 and 10 sit near the far corners. Soft
@@ -213,4 +241,96 @@ TEST_CASE("depth 2 without noise: the shot chosen leaves a shot to play next", "
   const auto [kept_now, searched_now] = two_shots(PlannerParams{});
   CHECK(searched_now > 0);
   CHECK(kept_now == 2);
+}
+
+TEST_CASE(
+    "depth 2 by the planner itself: of two leaves with one depth-1 value, the one that "
+    "leaves a next shot",
+    "[agent][planner]") {
+  // Off-break at x1, seed 3939, game 293, before shot 8 (stripes; the 9 and the 10 left, then
+  // the 8). Two ways of potting the 9 in the same pocket: a follow shot and a draw shot. Term A
+  // is near 0 for both (no direct shot on the 10 from either leave); the draw leaves a bank or a
+  // kick on the 10, the follow leaves nothing.
+  const auto parsed = rules::parseGameState(
+      "1 0 598.766 600 1 16 0.028575 1 0 0.63533213533699783859 0.10190476544736110087 "
+      "0.028574999999999999706 1 1 0.3830404319263995272 1.4853906564069545571 "
+      "0.028574999999999999706 1 2 0.91171027391541470397 1.0441974201150270307 "
+      "0.028574999999999999706 7 3 0.058286554812740698495 2.1879298088822207724 "
+      "0.028574999999999999706 1 4 1.0537454216956010367 0.65840956269832828784 "
+      "0.028574999999999999706 1 5 0.20136046103731417012 1.9539250620759769372 "
+      "0.028574999999999999706 1 6 0.48880460433678979415 0.92132190404181912857 "
+      "0.028574999999999999706 1 7 0.3914897507705141777 2.1982553036359533394 "
+      "0.028574999999999999706 1 8 0.14088879043491825405 1.0149444367956892421 "
+      "0.028574999999999999706 1 9 0.88064306776051493042 0.70622213036498260319 "
+      "0.028574999999999999706 1 10 1.0783802433261937548 0.55673262251134680856 "
+      "0.028574999999999999706 10 11 1.057853648379822209 0.048210394310342519208 "
+      "0.028574999999999999706 5 12 0.042941378490965978476 0.06341536743955425437 "
+      "0.028574999999999999706 8 13 1.0574898035293198717 2.1881534505401605273 "
+      "0.028574999999999999706 10 14 1.0536528852353306274 0.044009631165850812695 "
+      "0.028574999999999999706 5 15 0.054895082742416390076 0.051461663188103773381  0 0");
+  REQUIRE(parsed.ok());
+  const rules::GameState& s = parsed.value();
+  const physics::Noise noise = physics::Noise::fastfiz(1.0);
+  std::vector<agent::planner::Variant> variants(2);
+  variants[0].shot.params = {0.0, 14.2875, 5.0, 68.43115925082428, 2.6};    // follow
+  variants[1].shot.params = {0.0, -14.2875, 20.0, 68.38115925082428, 2.6};  // draw
+  for (auto& v : variants) {
+    v.shot.ball = 9;
+    v.shot.pocket = physics::Pocket::kE;
+  }
+  PlannerParams params = depthTwo();
+  params.lookahead_finalists = 2;
+  params.lookahead_outcomes = 12;
+  params.lookahead_plan_samples = 48;
+
+  // Independent of depth 2: each shot played under the noise, then the planner plays the next
+  // one under the noise, and the rules say whether the turn lasted both.
+  physics::Simulator sim;
+  agent::planner::JPoolPlanner player(planner_test::fastParams(), 1, 5);
+  const auto kept_twice = [&](const rules::GameShot& first) {
+    physics::Rng rng(31);
+    int both = 0;
+    constexpr int kTrials = 24;
+    for (int i = 0; i < kTrials; ++i) {
+      rules::GameState t = s;
+      rules::GameShot shot = first;
+      noise.apply(shot.params, rng);
+      const rules::ShotReport r = rules::executeShot(t, shot, sim, rng);
+      if (!r.simulated() || r.verdict.foul || r.verdict.switch_sides) continue;
+      rules::GameShot next =
+          player.plan(t, noise, Clock::unlimited(), static_cast<std::uint64_t>(i)).shot;
+      noise.apply(next.params, rng);
+      const rules::ShotReport r2 = rules::executeShot(t, next, sim, rng);
+      both += r2.simulated() && !r2.verdict.foul && !r2.verdict.switch_sides;
+    }
+    return static_cast<double>(both) / kTrials;
+  };
+  const double follow = kept_twice(variants[0].shot), draw = kept_twice(variants[1].shot);
+  INFO("played two shots deep: follow " << follow << ", draw " << draw);
+  REQUIRE(draw > follow + 0.25);
+
+  const std::vector<rules::GameState> placed = {s};
+  agent::planner::Selection sel;
+  sel.best = 0;  // the follow first, with equal depth-1 estimates
+  sel.stats.resize(2);
+  for (auto& st : sel.stats) st.samples = 32;
+  agent::planner::WorkerPool pool(1);
+  std::vector<agent::planner::Scratch> scratch(1);
+  agent::planner::JPoolPlanner second(agent::planner::secondLevelParams(params), 1, 7);
+  const agent::planner::PlanNext plan_next = [&](const rules::GameState& next, std::uint64_t seed) {
+    const agent::planner::Plan q = second.plan(next, noise, Clock::unlimited(), seed);
+    return agent::planner::NextPlan{q.success, q.value};
+  };
+  const agent::planner::Lookahead la = agent::planner::lookAhead(
+      variants, placed, sel, params, noise, pool, scratch, 9, Clock::time_point::max(), &plan_next);
+  REQUIRE(la.chance.size() == 2);
+  INFO("depth 2's chances: follow " << la.chance[0] << ", draw " << la.chance[1]);
+  CHECK(la.best == 1);
+  CHECK(std::abs(la.chance[0] - follow) < 0.25);
+  CHECK(std::abs(la.chance[1] - draw) < 0.25);
+  // The cheap next shot (straight-in shots only) sees no more than the depth-1 term did.
+  const agent::planner::Lookahead cheap = agent::planner::lookAhead(
+      variants, placed, sel, params, noise, pool, scratch, 9, Clock::time_point::max());
+  INFO("the cheap next shot's chances: follow " << cheap.chance[0] << ", draw " << cheap.chance[1]);
+  CHECK(cheap.chance[1] < draw - 0.2);
 }

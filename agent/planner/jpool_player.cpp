@@ -149,6 +149,8 @@ JPoolPlanner::JPoolPlanner(PlannerParams params, int threads, std::uint64_t seed
     : params_(std::move(params)),
       nine_params_(nineBallParams(params_)),
       wide_params_(wideParams(params_)),
+      second_params_(secondLevelParams(params_)),
+      nine_second_params_(secondLevelParams(nine_params_)),
       seed_(seed),
       pool_(threads),
       scratch_(static_cast<std::size_t>(pool_.size())) {}
@@ -490,8 +492,20 @@ Plan JPoolPlanner::planShot(const rules::GameState& state, const physics::Noise&
   }
   Selection sel = selectBySuccessiveHalving(variants, placed, evaluator, noise, pool_, scratch_,
                                             seed, deadline);
-  const Lookahead deeper =
-      lookAhead(variants, placed, sel, P, noise, pool_, scratch_, seed, deadline);
+  // The planner-level second level: the game's own search, smaller, on each outcome (the
+  // normal one even when this is the wide search: a wide search per outcome costs seconds).
+  PlanNext plan_next;
+  if (P.lookahead_plan_samples > 0) {
+    plan_next = [&](const rules::GameState& next, std::uint64_t next_seed) {
+      const PlannerParams* saved = active_;
+      active_ = game_is_eight ? &second_params_ : &nine_second_params_;
+      const Plan q = planShot(next, noise, deadline, next_seed);
+      active_ = saved;
+      return NextPlan{q.success, q.value};
+    };
+  }
+  const Lookahead deeper = lookAhead(variants, placed, sel, P, noise, pool_, scratch_, seed,
+                                     deadline, plan_next ? &plan_next : nullptr);
   if (deeper.best >= 0) sel.best = deeper.best;
   p.lookahead_outcomes = deeper.outcomes;
   const Variant& best = variants[static_cast<std::size_t>(sel.best)];

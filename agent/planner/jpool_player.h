@@ -80,6 +80,8 @@ class JPoolPlanner {
   PlannerParams params_;
   PlannerParams nine_params_;               // nineBallParams(params_)
   PlannerParams wide_params_;               // wideParams(params_)
+  PlannerParams second_params_;             // secondLevelParams(params_): depth 2's planner
+  PlannerParams nine_second_params_;        // secondLevelParams(nine_params_)
   const PlannerParams* active_ = &params_;  // of the game being planned (set by plan())
   std::uint64_t seed_;
   WorkerPool pool_;

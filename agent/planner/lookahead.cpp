@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 
 #include "rules/game.h"
 
@@ -113,9 +114,10 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
                     const std::vector<rules::GameState>& placed, const Selection& sel,
                     const PlannerParams& configured, const physics::Noise& noise, WorkerPool& pool,
                     std::vector<Scratch>& scratch, std::uint64_t seed,
-                    std::chrono::steady_clock::time_point deadline) {
+                    std::chrono::steady_clock::time_point deadline, const PlanNext* plan_next) {
   Lookahead out;
   const bool exact = noise.isZero() && configured.noiseless_finalists >= 2;
+  if (exact) plan_next = nullptr;  // one sample per next shot is already exact
   PlannerParams exact_params;
   if (exact) exact_params = noiselessLookahead(configured);
   const PlannerParams& params = exact ? exact_params : configured;
@@ -152,6 +154,14 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
   std::vector<double> own(static_cast<std::size_t>(n), 0.0);       // kept: our next chance
   std::vector<double> opponent(static_cast<std::size_t>(n), 0.0);  // passed: theirs
   std::vector<char> done(static_cast<std::size_t>(n), 0);
+  // With plan_next, the tasks rate each outcome at depth 1 and leave the states where we shoot
+  // again, for the planner to search one after another below.
+  const bool expectimax = plan_next != nullptr;
+  std::vector<double> value(expectimax ? static_cast<std::size_t>(n) : 0, 0.0);
+  std::vector<rules::GameState> to_search(value.size());
+  std::vector<char> search(value.size(), 0);
+  std::optional<Evaluator> evaluator;
+  if (expectimax) evaluator.emplace(params, from, noise);
   pool.run(n, [&](int t, int worker) {
     if (expired(deadline)) return;
     const int j = order[static_cast<std::size_t>(t / outcomes)];
@@ -160,6 +170,11 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
     Scratch& sc = scratch[static_cast<std::size_t>(worker)];
     sc.rng.seed(sampleSeed(params, seed, j, k));
     const physics::ShotParams noisy = noise.applied(v.shot.params, sc.rng);
+    if (expectimax) {
+      value[static_cast<std::size_t>(t)] =
+          evaluator->simulate(placed[static_cast<std::size_t>(v.placement)], v.shot, noisy, sc)
+              .value;
+    }
     rules::GameState state = placed[static_cast<std::size_t>(v.placement)];
     physics::TableState post = state.table;
     const physics::ShotOutcome sim = sc.sim.simulate(post, noisy);
@@ -176,28 +191,49 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
       } else if (verdict.foul) {
         theirs = 1.0;  // ball in hand: the opponent's next shot is as good as made
       } else if (rules::applyVerdict(state, verdict, post, nullptr) == rules::RulesError::kNone) {
-        const double c = nextShotChance(state, params, noise, sc, next_seed);
-        (verdict.switch_sides ? theirs : mine) = c;
+        if (expectimax) {
+          if (!verdict.switch_sides && rules::isShotRequired(state)) {
+            search[static_cast<std::size_t>(t)] = 1;
+            to_search[static_cast<std::size_t>(t)] = std::move(state);
+          }
+        } else {
+          const double c = nextShotChance(state, params, noise, sc, next_seed);
+          (verdict.switch_sides ? theirs : mine) = c;
+        }
       }
     }
     done[static_cast<std::size_t>(t)] = 1;
   });
   if (std::find(done.begin(), done.end(), 0) != done.end()) return out;  // cut short: depth 1
+  for (int t = 0; t < static_cast<int>(to_search.size()); ++t) {
+    if (search[static_cast<std::size_t>(t)] == 0) continue;
+    if (expired(deadline)) return out;
+    const int j = order[static_cast<std::size_t>(t / outcomes)];
+    const std::uint64_t next_seed = taskSeed(seed ^ kLookaheadSalt, static_cast<std::uint64_t>(j),
+                                             static_cast<std::uint64_t>(t % outcomes));
+    const NextPlan next = (*plan_next)(to_search[static_cast<std::size_t>(t)], next_seed);
+    own[static_cast<std::size_t>(t)] = next.success;
+    value[static_cast<std::size_t>(t)] = next.value;
+  }
+  if (expectimax && expired(deadline)) return out;  // the last search may be cut short
 
   out.finalists = order;
   out.outcomes = n;
   double best_score = 0.0;
   for (std::size_t f = 0; f < order.size(); ++f) {
-    double mine = 0.0, theirs = 0.0;
+    double mine = 0.0, theirs = 0.0, expected = 0.0;
     for (int k = 0; k < outcomes; ++k) {
-      mine += own[f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k)];
-      theirs += opponent[f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k)];
+      const std::size_t t = f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k);
+      mine += own[t];
+      theirs += opponent[t];
+      if (expectimax) expected += value[t];
     }
     out.chance.push_back(mine / outcomes);
     out.opponent_chance.push_back(theirs / outcomes);
-    const double score = sel.stats[static_cast<std::size_t>(order[f])].mean +
-                         params.lambda_next * mine / outcomes -
-                         params.lambda_opponent * theirs / outcomes;
+    const double score = expectimax ? expected / outcomes
+                                    : sel.stats[static_cast<std::size_t>(order[f])].mean +
+                                          params.lambda_next * mine / outcomes -
+                                          params.lambda_opponent * theirs / outcomes;
     if (out.best < 0 || score > best_score) {
       out.best = order[f];
       best_score = score;

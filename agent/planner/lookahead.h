@@ -7,11 +7,13 @@
 // the opponent). A finalist's score is its depth-1 mean + lambda_next × our mean chance (of
 // keeping the turn twice in a row) − lambda_opponent × the opponent's (of potting after we pass
 // the turn: what a safety is for). Run-outs are products of such chances, and the depth-1 terms
-// A and B are only geometric stand-ins for them.
+// A and B are only geometric stand-ins for them. With lookahead_plan_samples the second level is
+// the planner itself and the score an expectimax (lookAhead below).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "agent/planner/aiming.h"
@@ -41,13 +43,28 @@ struct Lookahead {
 // one sample per next shot (every sample would be the same).
 PlannerParams noiselessLookahead(const PlannerParams& params);
 
+// The second level as a whole planner (lookahead_plan_samples): our next decision on the state,
+// planned from `seed`, as its estimated success and value (rating.h units). Called from the
+// thread that called lookAhead, between its pool runs, so it may use the pool itself.
+struct NextPlan {
+  double success = 0.0;
+  double value = 0.0;
+};
+using PlanNext = std::function<NextPlan(const rules::GameState&, std::uint64_t seed)>;
+
 // Re-ranks the selection's finalists by their depth-2 score (see above). Runs only when
 // lookahead_finalists > 1 (without noise: noiseless_finalists > 1, noiselessLookahead) and the
 // deadline has not passed; a deadline that cuts it short leaves the depth-1 choice (best −1).
+// With `plan_next` (under noise only) depth 2 is an expectimax instead: a finalist's score is the
+// mean over its outcomes of the depth-1 sample value, except that an outcome where we shoot
+// again is worth the value of our next decision there (plan_next), which replaces the depth-1
+// position terms' guess at it; passed turns keep their depth-1 value (no search for the
+// opponent).
 Lookahead lookAhead(const std::vector<Variant>& variants,
                     const std::vector<rules::GameState>& placed, const Selection& sel,
                     const PlannerParams& params, const physics::Noise& noise, WorkerPool& pool,
                     std::vector<Scratch>& scratch, std::uint64_t seed,
-                    std::chrono::steady_clock::time_point deadline);
+                    std::chrono::steady_clock::time_point deadline,
+                    const PlanNext* plan_next = nullptr);
 
 }  // namespace ghostball::agent::planner

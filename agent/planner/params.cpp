@@ -1,5 +1,6 @@
 #include "agent/planner/params.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -60,6 +61,8 @@ void forEachField(PlannerParams& p, F&& f) {
   f("lookahead_samples", p.lookahead_samples);
   f("lookahead_max_balls", p.lookahead_max_balls);
   f("lookahead_depth", p.lookahead_depth);
+  f("lookahead_plan_samples", p.lookahead_plan_samples);
+  f("lookahead_plan_variants", p.lookahead_plan_variants);
   f("lambda_next", p.lambda_next);
   f("lambda_opponent", p.lambda_opponent);
   f("widen_below", p.widen_below);
@@ -129,6 +132,8 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
   need(p.lookahead_samples >= 1, "lookahead_samples", "must be at least 1");
   need(p.lookahead_depth >= 1, "lookahead_depth", "must be at least 1");
+  need(p.lookahead_plan_samples >= 0, "lookahead_plan_samples", "must not be negative");
+  need(p.lookahead_plan_variants >= 1, "lookahead_plan_variants", "must be at least 1");
   need(p.wide_max_candidates >= 1, "wide_max_candidates", "must be at least 1");
   need(p.wide_max_variants >= 1, "wide_max_variants", "must be at least 1");
   need(p.placements >= 1, "placements", "must be at least 1");
@@ -179,6 +184,18 @@ PlannerParams wideParams(const PlannerParams& p) {
   w.spins = p.wide_spins;
   w.speeds = p.wide_speeds;
   return w;
+}
+
+PlannerParams secondLevelParams(const PlannerParams& p) {
+  PlannerParams s = p;
+  s.samples_total = std::max(1, p.lookahead_plan_samples);
+  s.samples_first_round = std::min(p.samples_first_round, s.samples_total);
+  s.max_variants = p.lookahead_plan_variants;
+  s.lookahead_finalists = 0;
+  s.noiseless_finalists = 0;
+  s.lookahead_plan_samples = 0;
+  s.widen_below = 0.0;
+  return s;
 }
 
 nlohmann::json paramsToJson(const PlannerParams& p) {

@@ -111,6 +111,14 @@ struct PlannerParams {
   // Shots followed along one sampled path from each outcome (1: the next shot only); the
   // chance is then the product of each step's, an estimate of running that many balls.
   int lookahead_depth = 1;
+  // The second level by the planner itself (issue 19 part 2; the two-shot audit's measure): when
+  // > 0, depth 2 is an expectimax. Each outcome where we shoot again is planned by the whole
+  // pipeline (step trees, aiming, position play, halving) with `lookahead_plan_samples` as
+  // samples_total and `lookahead_plan_variants` as max_variants, without depth 2 or widening
+  // inside, and is worth that plan's value in place of its depth-1 rating; a finalist's score is
+  // the mean over its outcomes (lambda_next and lambda_opponent unused). 0: the cheap next shot.
+  int lookahead_plan_samples = 0;
+  int lookahead_plan_variants = 16;
   double lambda_next = 30.0;
   double lambda_opponent = 30.0;
   // A hard position (issue 19 part 1: widen what is aimed where the losses are): when the best
@@ -162,6 +170,10 @@ struct PlannerParams {
 PlannerParams nineBallParams(const PlannerParams& p);
 // The parameters of a hard position's second search: `p` with its wide_* fields in force.
 PlannerParams wideParams(const PlannerParams& p);
+
+// `p` as the planner-level second level plans an outcome (lookahead_plan_samples): fewer
+// samples and variants, no depth 2 of its own.
+PlannerParams secondLevelParams(const PlannerParams& p);
 // Whether `p.breaks` names breaks to play (7 numbers each) rather than the stored ones ([0]).
 bool namesBreaks(const PlannerParams& p);
 
