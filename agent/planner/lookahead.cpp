@@ -158,6 +158,7 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
   // again, for the planner to search one after another below.
   const bool expectimax = plan_next != nullptr;
   std::vector<double> value(expectimax ? static_cast<std::size_t>(n) : 0, 0.0);
+  std::vector<double> depth_one(value.size(), 0.0);  // the same outcomes rated at depth 1
   std::vector<rules::GameState> to_search(value.size());
   std::vector<char> search(value.size(), 0);
   std::optional<Evaluator> evaluator;
@@ -171,9 +172,10 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
     sc.rng.seed(sampleSeed(params, seed, j, k));
     const physics::ShotParams noisy = noise.applied(v.shot.params, sc.rng);
     if (expectimax) {
-      value[static_cast<std::size_t>(t)] =
+      depth_one[static_cast<std::size_t>(t)] =
           evaluator->simulate(placed[static_cast<std::size_t>(v.placement)], v.shot, noisy, sc)
               .value;
+      value[static_cast<std::size_t>(t)] = depth_one[static_cast<std::size_t>(t)];
     }
     rules::GameState state = placed[static_cast<std::size_t>(v.placement)];
     physics::TableState post = state.table;
@@ -226,13 +228,19 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
       const std::size_t t = f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k);
       mine += own[t];
       theirs += opponent[t];
-      if (expectimax) expected += value[t];
+      if (expectimax) expected += value[t] - depth_one[t];
     }
     out.chance.push_back(mine / outcomes);
     out.opponent_chance.push_back(theirs / outcomes);
-    const double score = expectimax ? expected / outcomes
-                                    : sel.stats[static_cast<std::size_t>(order[f])].mean +
-                                          params.lambda_next * mine / outcomes -
+    // The expectimax as a control variate: the depth-1 mean over all the finalist's samples,
+    // corrected by how much the planner's next decision is worth more or less than the depth-1
+    // rating on the outcomes searched. A mean of the expectimax values alone over a few
+    // outcomes would carry the full spread of kept against missed (about ±10 points at 8
+    // outcomes), and the finalists would be ranked by it (measured: 466 against 467 of 800 x2
+    // games); the difference is 0 on every outcome not searched.
+    const double d1 = sel.stats[static_cast<std::size_t>(order[f])].mean;
+    const double score = expectimax ? d1 + expected / outcomes
+                                    : d1 + params.lambda_next * mine / outcomes -
                                           params.lambda_opponent * theirs / outcomes;
     if (out.best < 0 || score > best_score) {
       out.best = order[f];

@@ -55,11 +55,11 @@ using PlanNext = std::function<NextPlan(const rules::GameState&, std::uint64_t s
 // Re-ranks the selection's finalists by their depth-2 score (see above). Runs only when
 // lookahead_finalists > 1 (without noise: noiseless_finalists > 1, noiselessLookahead) and the
 // deadline has not passed; a deadline that cuts it short leaves the depth-1 choice (best −1).
-// With `plan_next` (under noise only) depth 2 is an expectimax instead: a finalist's score is the
-// mean over its outcomes of the depth-1 sample value, except that an outcome where we shoot
-// again is worth the value of our next decision there (plan_next), which replaces the depth-1
-// position terms' guess at it; passed turns keep their depth-1 value (no search for the
-// opponent).
+// With `plan_next` (under noise only) depth 2 is an expectimax instead: an outcome where we
+// shoot again is worth the value of our next decision there (plan_next), which replaces the
+// depth-1 position terms' guess at it; passed turns keep their depth-1 value (no search for the
+// opponent). A finalist's score is its depth-1 mean plus the mean of (expectimax − depth-1
+// value) over its outcomes searched: the same expectation with far less spread.
 Lookahead lookAhead(const std::vector<Variant>& variants,
                     const std::vector<rules::GameState>& placed, const Selection& sel,
                     const PlannerParams& params, const physics::Noise& noise, WorkerPool& pool,
