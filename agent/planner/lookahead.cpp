@@ -157,10 +157,11 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
   // With plan_next, the tasks rate each outcome at depth 1 and leave the states where we shoot
   // again, for the planner to search one after another below.
   const bool expectimax = plan_next != nullptr;
-  std::vector<double> value(expectimax ? static_cast<std::size_t>(n) : 0, 0.0);
-  std::vector<double> depth_one(value.size(), 0.0);  // the same outcomes rated at depth 1
-  std::vector<rules::GameState> to_search(value.size());
-  std::vector<char> search(value.size(), 0);
+  // Per outcome: its depth-1 rating, then (searched) the planner's value minus it.
+  std::vector<double> depth_one(expectimax ? static_cast<std::size_t>(n) : 0, 0.0);
+  std::vector<double> correction(depth_one.size(), 0.0);
+  std::vector<rules::GameState> to_search(depth_one.size());
+  std::vector<char> search(depth_one.size(), 0);
   std::optional<Evaluator> evaluator;
   if (expectimax) evaluator.emplace(params, from, noise);
   pool.run(n, [&](int t, int worker) {
@@ -175,7 +176,6 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
       depth_one[static_cast<std::size_t>(t)] =
           evaluator->simulate(placed[static_cast<std::size_t>(v.placement)], v.shot, noisy, sc)
               .value;
-      value[static_cast<std::size_t>(t)] = depth_one[static_cast<std::size_t>(t)];
     }
     rules::GameState state = placed[static_cast<std::size_t>(v.placement)];
     physics::TableState post = state.table;
@@ -215,7 +215,7 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
                                              static_cast<std::uint64_t>(t % outcomes));
     const NextPlan next = (*plan_next)(to_search[static_cast<std::size_t>(t)], next_seed);
     own[static_cast<std::size_t>(t)] = next.success;
-    value[static_cast<std::size_t>(t)] = next.value;
+    correction[static_cast<std::size_t>(t)] = next.value - depth_one[static_cast<std::size_t>(t)];
   }
   if (expectimax && expired(deadline)) return out;  // the last search may be cut short
 
@@ -228,7 +228,7 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
       const std::size_t t = f * static_cast<std::size_t>(outcomes) + static_cast<std::size_t>(k);
       mine += own[t];
       theirs += opponent[t];
-      if (expectimax) expected += value[t] - depth_one[t];
+      if (expectimax) expected += correction[t];
     }
     out.chance.push_back(mine / outcomes);
     out.opponent_chance.push_back(theirs / outcomes);
