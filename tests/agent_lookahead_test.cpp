@@ -84,6 +84,27 @@ TEST_CASE("depth 2: the same seed gives the same shot, whatever the thread count
   CHECK(late.plan(s, noise, Clock::in(0.0)).lookahead_outcomes == 0);
 }
 
+TEST_CASE("depth 2 under noise runs from lookahead_min_noise up, in 9-ball by its own switch",
+          "[agent][planner]") {
+  const rules::GameState s = planner_test::afterBreak(3);
+  REQUIRE(rules::isShotRequired(s));
+  PlannerParams params = depthTwo();
+  params.lookahead_min_noise = 1.5;
+  const auto searched = [&](const PlannerParams& p, double noise) {
+    agent::planner::JPoolPlanner planner(p, 1, 42);
+    return planner.plan(s, physics::Noise::fastfiz(noise), Clock::unlimited()).lookahead_outcomes;
+  };
+  CHECK(searched(params, 1.0) == 0);
+  CHECK(searched(params, 2.0) > 0);
+  params.lookahead_min_noise = 0.0;
+  CHECK(searched(params, 1.0) > 0);
+  // 9-ball reads nine_lookahead_finalists, not the 8-ball field.
+  const PlannerParams nine = agent::planner::nineBallParams(params);
+  CHECK(nine.lookahead_finalists == params.nine_lookahead_finalists);
+  params.nine_lookahead_finalists = 4;
+  CHECK(agent::planner::nineBallParams(params).lookahead_finalists == 4);
+}
+
 TEST_CASE(
     "depth 2 by the planner itself: the same seed gives the same shot, whatever the thread "
     "count",
@@ -241,6 +262,13 @@ TEST_CASE("depth 2 without noise: the shot chosen leaves a shot to play next", "
   const auto [kept_now, searched_now] = two_shots(PlannerParams{});
   CHECK(searched_now > 0);
   CHECK(kept_now == 2);
+  // The ball count and noise floor that bound depth 2 under noise do not bound it here.
+  PlannerParams bounded;
+  bounded.lookahead_max_balls = 1;
+  bounded.lookahead_min_noise = 4.0;
+  const auto [kept_bounded, searched_bounded] = two_shots(bounded);
+  CHECK(searched_bounded == searched_now);
+  CHECK(kept_bounded == 2);
 }
 
 TEST_CASE(

@@ -107,6 +107,7 @@ PlannerParams noiselessLookahead(const PlannerParams& params) {
   exact.lookahead_finalists = params.noiseless_finalists;
   exact.lookahead_outcomes = 1;
   exact.lookahead_samples = 1;
+  exact.lookahead_max_balls = physics::kMaxBalls;  // cheap without noise: at every ball count
   return exact;
 }
 
@@ -122,6 +123,7 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
   if (exact) exact_params = noiselessLookahead(configured);
   const PlannerParams& params = exact ? exact_params : configured;
   if (params.lookahead_finalists < 2 || params.lookahead_outcomes < 1 || sel.best < 0) return out;
+  if (!exact && noiseScale(noise) < params.lookahead_min_noise) return out;
   const Variant& chosen = variants[static_cast<std::size_t>(sel.best)];
   if (expired(deadline)) return out;
   const rules::GameState& from = placed[static_cast<std::size_t>(chosen.placement)];

@@ -54,6 +54,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("runout_break", p.runout_break);
   f("common_noise", p.common_noise);
   f("lookahead_finalists", p.lookahead_finalists);
+  f("lookahead_min_noise", p.lookahead_min_noise);
   f("noiseless_finalists", p.noiseless_finalists);
   f("lookahead_outcomes", p.lookahead_outcomes);
   f("lookahead_candidates", p.lookahead_candidates);
@@ -79,6 +80,7 @@ void forEachField(PlannerParams& p, F&& f) {
   f("nine_max_variants", p.nine_max_variants);
   f("nine_samples_total", p.nine_samples_total);
   f("nine_position_targets", p.nine_position_targets);
+  f("nine_lookahead_finalists", p.nine_lookahead_finalists);
   f("nine_speeds", p.nine_speeds);
   f("unlimited_shot_seconds", p.unlimited_shot_seconds);
   f("max_shot_seconds", p.max_shot_seconds);
@@ -127,6 +129,8 @@ void validate(const PlannerParams& p, const std::string& source) {
   need(p.sweep_below >= 0, "sweep_below", "must not be negative");
   need(p.sweep_variants >= 0, "sweep_variants", "must not be negative");
   need(p.lookahead_finalists >= 0, "lookahead_finalists", "must not be negative");
+  need(p.nine_lookahead_finalists >= 0, "nine_lookahead_finalists", "must not be negative");
+  need(p.lookahead_min_noise >= 0.0, "lookahead_min_noise", "must not be negative");
   need(p.noiseless_finalists >= 0, "noiseless_finalists", "must not be negative");
   need(p.lookahead_outcomes >= 1, "lookahead_outcomes", "must be at least 1");
   need(p.lookahead_candidates >= 1, "lookahead_candidates", "must be at least 1");
@@ -168,6 +172,7 @@ PlannerParams nineBallParams(const PlannerParams& p) {
   n.max_variants = p.nine_max_variants;
   n.samples_total = p.nine_samples_total;
   n.position_targets = p.nine_position_targets;
+  n.lookahead_finalists = p.nine_lookahead_finalists;
   n.speeds = p.nine_speeds;
   return n;
 }

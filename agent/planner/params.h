@@ -97,11 +97,14 @@ struct PlannerParams {
   // `lookahead_outcomes` samples; each outcome's next shot: the `lookahead_candidates`
   // easiest aimed at `lookahead_speeds` (m/s), the two widest sampled `lookahead_samples` times.
   // Only while the shooter has at most `lookahead_max_balls` legal balls (the 8 included; an
-  // open table's are all 15).
+  // open table's are all 15), and only at a noise of at least `lookahead_min_noise` × E_FastFiz
+  // (noiseScale). In 9-ball `nine_lookahead_finalists` stands in for lookahead_finalists.
   int lookahead_finalists = 0;
+  double lookahead_min_noise = 0.0;
   // Without noise every sample of a variant is the same shot, so depth 2 is exact with one
   // outcome per finalist and one sample per next shot, and cheap: it then runs over the best
-  // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot.
+  // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot, at
+  // every ball count (lookahead_max_balls and lookahead_min_noise are for depth 2 under noise).
   int noiseless_finalists = 8;
   int lookahead_outcomes = 8;
   int lookahead_candidates = 3;
@@ -115,8 +118,10 @@ struct PlannerParams {
   // > 0, depth 2 is an expectimax. Each outcome where we shoot again is planned by the whole
   // pipeline (step trees, aiming, position play, halving) with `lookahead_plan_samples` as
   // samples_total and `lookahead_plan_variants` as max_variants, without depth 2 or widening
-  // inside, and is worth that plan's value in place of its depth-1 rating; a finalist's score is
-  // the mean over its outcomes (lambda_next and lambda_opponent unused). 0: the cheap next shot.
+  // inside, and is worth that plan's value in place of its depth-1 rating. A finalist's score is
+  // its depth-1 mean over all its samples plus the mean over its outcomes of (plan value −
+  // depth-1 rating), a control variate (lambda_next and lambda_opponent unused). 0: the cheap
+  // next shot.
   int lookahead_plan_samples = 0;
   int lookahead_plan_variants = 16;
   double lambda_next = 30.0;
@@ -152,6 +157,7 @@ struct PlannerParams {
   int nine_max_variants = 80;
   int nine_samples_total = 600;
   int nine_position_targets = 3;
+  int nine_lookahead_finalists = 0;  // depth 2 under noise in 9-ball (lookahead_finalists)
   std::vector<double> nine_speeds{1.2, 1.8, 2.6, 3.6, 5.0};
 
   // --- Time (item 4) ---
