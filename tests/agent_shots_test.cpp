@@ -2,9 +2,13 @@
 // and step trees, checked by hand-derived geometry and against the simulator.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <optional>
+#include <random>
 
 #include "agent/shots/geometry.h"
 #include "agent/shots/step_tree.h"
@@ -290,4 +294,47 @@ TEST_CASE("shots: naive parameters pocket generated direct and bank shots in the
   REQUIRE(tried[direct] > 200);
   REQUIRE(tried[bank] > 50);
   CHECK(made[direct] > tried[direct] / 2);
+}
+
+TEST_CASE("pocket windows: the wedge test that skips the angles never drops a blocking ball",
+          "[agent][shots]") {
+  // blockedPart rejects an obstacle wholly beyond either edge of the wedge before it computes any
+  // angle. Against the angles alone (the part of [right, right + width] within asin(2R / dist)
+  // of the obstacle's direction) on random balls, pockets and obstacles, it must agree exactly.
+  std::mt19937_64 rng(20261225);
+  const double w = physics::kTableWidth, l = physics::kTableLength;
+  std::uniform_real_distribution<double> x(R, w - R), y(R, l - R), coin(0.0, 1.0);
+  int blocked = 0, skipped = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Vec2 ball{x(rng), y(rng)};
+    const auto pocket = static_cast<Pocket>(i % 6);
+    const auto wedge = pocketWedge(ball, pocket, coin(rng) < 0.5);
+    if (!wedge) continue;
+    // Near the ball half the time, where the wedge's edges decide.
+    const Vec2 obstacle = coin(rng) < 0.5
+                              ? Vec2{x(rng), y(rng)}
+                              : ball + Vec2{0.3 * coin(rng) - 0.15, 0.3 * coin(rng) - 0.15};
+    const Vec2 rel = obstacle - ball;
+    const double dist = physics::norm(rel);
+    std::optional<BlockedPart> angles;
+    if (dist - 2.0 * R <= wedge->reach) {
+      const double half = dist <= 2.0 * R ? 0.5 * std::numbers::pi : std::asin(2.0 * R / dist);
+      const double at = wrapAngle(std::atan2(rel.y, rel.x) - wedge->full.right);
+      const double lo = std::max(0.0, at - half), hi = std::min(wedge->full.width, at + half);
+      if (lo < hi)
+        angles = BlockedPart{lo, hi};
+      else
+        ++skipped;
+    }
+    const auto part = blockedPart(*wedge, ball, obstacle);
+    REQUIRE(part.has_value() == angles.has_value());
+    if (part) {
+      ++blocked;
+      CHECK(part->lo == angles->lo);
+      CHECK(part->hi == angles->hi);
+    }
+  }
+  // Both kinds occur often enough for the comparison to mean something.
+  CHECK(blocked > 10000);
+  CHECK(skipped > 10000);
 }

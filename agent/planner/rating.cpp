@@ -123,15 +123,45 @@ Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before
     if (b.id >= physics::kMaxBalls) continue;
     before_pos_[b.id] = b.pos;
     if (b.id != physics::kCueBall && physics::isInPlay(b.state)) {
-      before_[b.id] = difficulty(before.table, obstacles, b);
+      before_in_play_ |= shots::ballBit(b.id);
+      before_[b.id] = difficulty(before.table, obstacles, b, nullptr);
+      BallWindows& w = windows_[b.id];
+      for (const shots::PocketMouth& m : shots::pocketMouths()) {
+        const auto k = static_cast<std::size_t>(m.pocket);
+        w.wedge[k] = shots::pocketWedge(b.pos, m.pocket, false);
+        const auto window = shots::pocketWindow(
+            b.pos, m.pocket, obstacles, shots::ballBit(b.id) | shots::ballBit(physics::kCueBall));
+        w.degrees[k] = window ? window->marginDegrees() : -1.0;
+      }
+      w.pos = b.pos;
+      w.kept = true;
     }
   }
 }
 
 double Evaluator::difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
-                             const Ball& ball) const {
+                             const Ball& ball, const Moved* moved) const {
+  // The windows before the shot still hold where the ball itself stands where it stood and no
+  // ball that moved blocks any part of them, before or after (the cue ball never counts).
+  const BallWindows* before = nullptr;
+  if (moved != nullptr) {
+    const BallWindows& w = windows_[ball.id];
+    if (w.kept && w.pos.x == ball.pos.x && w.pos.y == ball.pos.y) before = &w;
+  }
   double widest = 0.0;
   for (const shots::PocketMouth& m : shots::pocketMouths()) {
+    const auto k = static_cast<std::size_t>(m.pocket);
+    bool still = before != nullptr;
+    if (still && before->wedge[k]) {
+      for (int i = 0; i < moved->count && still; ++i) {
+        still = !shots::blockedPart(*before->wedge[k], ball.pos,
+                                    moved->pos[static_cast<std::size_t>(i)]);
+      }
+    }
+    if (still) {
+      if (before->degrees[k] >= 0.0) widest = std::max(widest, before->degrees[k]);
+      continue;
+    }
     const auto w = shots::pocketWindow(ball.pos, m.pocket, obstacles,
                                        shots::ballBit(ball.id) | shots::ballBit(physics::kCueBall));
     if (w) widest = std::max(widest, w->marginDegrees());
@@ -211,6 +241,25 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
                                 ? own
                                 : targetMask(game_, post, v.open_table, !shooter_solids);
   const shots::Obstacles obstacles = shots::obstaclesOf(post);
+  Moved moved_balls;
+  std::uint32_t stayed = 0;  // on the table before and after, where they were
+  for (const Ball& b : post) {
+    if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
+    const bool was = (before_in_play_ & shots::ballBit(b.id)) != 0;
+    const Vec2 then = before_pos_[b.id];
+    if (!physics::isInPlay(b.state)) continue;
+    if (was && then.x == b.pos.x && then.y == b.pos.y) {
+      stayed |= shots::ballBit(b.id);
+      continue;
+    }
+    moved_balls.pos[static_cast<std::size_t>(moved_balls.count++)] = b.pos;
+  }
+  for (BallId id = 1; id < physics::kMaxBalls; ++id) {
+    const std::uint32_t bit = shots::ballBit(id);
+    if ((before_in_play_ & bit) != 0 && (stayed & bit) == 0) {
+      moved_balls.pos[static_cast<std::size_t>(moved_balls.count++)] = before_pos_[id];
+    }
+  }
   // 9-ball: every ball left is the shooter's to run in turn (D, F: a cluster broken up now is a
   // ball made easy later), and the opponent's when the turn passes (E). 8-ball: the groups.
   const bool nine = game_ == rules::GameType::kNineBall;
@@ -225,7 +274,7 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
       if (sim.summary.wasPocketed(b.id)) pocketed += before_[b.id];
       continue;
     }
-    const double d = difficulty(post, obstacles, b);
+    const double d = difficulty(post, obstacles, b, &moved_balls);
     const bool eight = game_ == rules::GameType::kEightBall && b.id == physics::kEightBall;
     if (eight) eight_open = 1.0 - d;
     const bool target = (own_balls & shots::ballBit(b.id)) != 0;

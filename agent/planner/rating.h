@@ -96,14 +96,33 @@ class Evaluator {
   const PlannerParams& params() const { return params_; }
 
  private:
+  // Where the balls stood before the shot and no longer stand as they did after it: the
+  // positions a ball left or reached (at most two per object ball).
+  struct Moved {
+    std::array<physics::Vec2, 2 * physics::kMaxBalls> pos{};
+    int count = 0;
+  };
   double difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
-                    const physics::Ball& ball) const;
+                    const physics::Ball& ball, const Moved* moved) const;
+
+  // Per ball id, its pocket windows before the shot (windowDegrees per pocket; the mouth as
+  // seen from it), so that after a shot only the windows a moved ball can narrow or free are
+  // computed again. The same obstacles block the same parts, so a kept window is the one
+  // pocketWindow would find, to the bit.
+  struct BallWindows {
+    bool kept = false;
+    physics::Vec2 pos{};
+    std::array<std::optional<shots::PocketWedge>, 6> wedge{};
+    std::array<double, 6> degrees{};  // the window's width, or -1 when closed
+  };
 
   const PlannerParams& params_;
   rules::GameType game_;
   double position_sigma_deg_;                        // term A's σ under this game's noise
   std::array<double, physics::kMaxBalls> before_{};  // difficulty per ball id before the shot
   std::array<physics::Vec2, physics::kMaxBalls> before_pos_{};
+  std::uint32_t before_in_play_ = 0;  // ballBit per object ball on the table before the shot
+  std::array<BallWindows, physics::kMaxBalls> windows_{};
 };
 
 }  // namespace ghostball::agent::planner

@@ -244,9 +244,7 @@ Obstacles obstaclesOf(const physics::TableState& table) {
   return o;
 }
 
-std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacles& obstacles,
-                                        std::uint32_t ignore, double min_width,
-                                        bool cushion_assist) {
+std::optional<PocketWedge> pocketWedge(Vec2 ball, Pocket pocket, bool cushion_assist) {
   const PocketMouth& m = pocketMouths()[static_cast<std::size_t>(pocket)];
   Vec2 to1 = m.first - ball;
   Vec2 to2 = m.second - ball;
@@ -257,22 +255,50 @@ std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacle
     to1 = assistedEnd(ball, m, true) - ball;
     to2 = assistedEnd(ball, m, false) - ball;
   }
-  const AngleWindow full = windowBetween(angleOf(to1), angleOf(to2));
-  const double reach = std::max(norm(to1), norm(to2));
+  const double a1 = angleOf(to1);
+  const double a2 = angleOf(to2);
+  PocketWedge w{windowBetween(a1, a2), std::max(norm(to1), norm(to2))};
+  const Vec2 u1 = to1 / norm(to1);
+  const Vec2 u2 = to2 / norm(to2);
+  const bool first_is_right = w.full.right == a1;  // windowBetween starts from the right edge
+  w.right_edge = first_is_right ? u1 : u2;
+  w.left_edge = first_is_right ? u2 : u1;
+  return w;
+}
+
+std::optional<BlockedPart> blockedPart(const PocketWedge& wedge, Vec2 ball, Vec2 obstacle) {
+  const Vec2 rel = obstacle - ball;
+  // Wholly on the far side of either edge of the wedge (by 2R and a margin far above rounding):
+  // none of the directions that touch the obstacle lie in the window, and no angle is needed.
+  // The wedge is at most π wide, so it is the intersection of the two sides.
+  constexpr double kClear = 2.0 * R + 1e-9;  // m
+  const double right_side = wedge.right_edge.x * rel.y - wedge.right_edge.y * rel.x;
+  const double left_side = rel.x * wedge.left_edge.y - rel.y * wedge.left_edge.x;
+  if (right_side < -kClear || left_side < -kClear) return std::nullopt;
+  const double dist = norm(rel);
+  if (dist - 2.0 * R > wedge.reach) return std::nullopt;
+  const double half = dist <= 2.0 * R ? 0.5 * kPi : std::asin(2.0 * R / dist);
+  const double x = wrapAngle(angleOf(rel) - wedge.full.right);
+  const double lo = std::max(0.0, x - half);
+  const double hi = std::min(wedge.full.width, x + half);
+  if (!(lo < hi)) return std::nullopt;
+  return BlockedPart{lo, hi};
+}
+
+std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacles& obstacles,
+                                        std::uint32_t ignore, double min_width,
+                                        bool cushion_assist) {
+  const std::optional<PocketWedge> wedge = pocketWedge(ball, pocket, cushion_assist);
+  if (!wedge) return std::nullopt;
+  const AngleWindow& full = wedge->full;
   // Blocked sub-intervals, relative to full.right, clipped to [0, width].
   std::array<std::pair<double, double>, physics::kMaxBalls> blocked{};
   std::size_t n = 0;
   for (int i = 0; i < obstacles.count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if ((ignore & ballBit(obstacles.id[k])) != 0) continue;
-    const Vec2 rel = obstacles.pos[k] - ball;
-    const double dist = norm(rel);
-    if (dist - 2.0 * R > reach) continue;
-    const double half = dist <= 2.0 * R ? 0.5 * kPi : std::asin(2.0 * R / dist);
-    const double x = wrapAngle(angleOf(rel) - full.right);
-    const double lo = std::max(0.0, x - half);
-    const double hi = std::min(full.width, x + half);
-    if (lo < hi) blocked[n++] = {lo, hi};
+    const std::optional<BlockedPart> part = blockedPart(*wedge, ball, obstacles.pos[k]);
+    if (part) blocked[n++] = {part->lo, part->hi};
   }
   std::sort(blocked.begin(), blocked.begin() + static_cast<std::ptrdiff_t>(n));
   double best_lo = 0.0;

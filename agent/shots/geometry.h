@@ -72,6 +72,24 @@ std::optional<AngleWindow> pocketWindow(Vec2 ball, Pocket pocket, const Obstacle
                                         std::uint32_t ignore, double min_width = 1e-6,
                                         bool cushion_assist = false);
 
+// pocketWindow in two parts, for callers that keep a window and redo it only when a ball that
+// can narrow it moves (the planner's ball difficulties): the mouth seen from `ball` before any
+// obstacle (empty when the ball is not on the table side of the mouth), and the part of it a
+// ball at `obstacle` blocks, relative to full.right and clipped to [0, full.width] (empty when
+// none). pocketWindow is exactly these two with the widest free sub-window kept.
+struct PocketWedge {
+  AngleWindow full;
+  double reach = 0.0;  // m, to the farther end of the mouth
+  Vec2 right_edge{};   // unit vectors along full.right and full.left()
+  Vec2 left_edge{};
+};
+std::optional<PocketWedge> pocketWedge(Vec2 ball, Pocket pocket, bool cushion_assist);
+struct BlockedPart {
+  double lo = 0.0;  // rad
+  double hi = 0.0;  // rad, > lo
+};
+std::optional<BlockedPart> blockedPart(const PocketWedge& wedge, Vec2 ball, Vec2 obstacle);
+
 // Item 2, §2.1.2: the ghost ball, where the striking ball's centre must be at contact to send
 // `object` along `direction` (any length): object − 2R·direction/|direction|.
 Vec2 ghostBall(Vec2 object, Vec2 direction);
