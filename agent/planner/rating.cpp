@@ -124,14 +124,10 @@ Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before
     before_pos_[b.id] = b.pos;
     if (b.id != physics::kCueBall && physics::isInPlay(b.state)) {
       before_in_play_ |= shots::ballBit(b.id);
-      before_[b.id] = difficulty(before.table, obstacles, b, nullptr);
       BallWindows& w = windows_[b.id];
+      before_[b.id] = difficulty(before.table, obstacles, b, nullptr, w.window);
       for (const shots::PocketMouth& m : shots::pocketMouths()) {
-        const auto k = static_cast<std::size_t>(m.pocket);
-        w.wedge[k] = shots::pocketWedge(b.pos, m.pocket, false);
-        const auto window = shots::pocketWindow(
-            b.pos, m.pocket, obstacles, shots::ballBit(b.id) | shots::ballBit(physics::kCueBall));
-        w.degrees[k] = window ? window->marginDegrees() : -1.0;
+        w.wedge[static_cast<std::size_t>(m.pocket)] = shots::pocketWedge(b.pos, m.pocket, false);
       }
       w.pos = b.pos;
       w.kept = true;
@@ -140,7 +136,8 @@ Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before
 }
 
 double Evaluator::difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
-                             const Ball& ball, const Moved* moved) const {
+                             const Ball& ball, const Moved* moved,
+                             std::array<std::optional<shots::AngleWindow>, 6>& found) const {
   // The windows before the shot still hold where the ball itself stands where it stood and no
   // ball that moved blocks any part of them, before or after (the cue ball never counts).
   const BallWindows* before = nullptr;
@@ -158,13 +155,12 @@ double Evaluator::difficulty(const physics::TableState& table, const shots::Obst
                                     moved->pos[static_cast<std::size_t>(i)]);
       }
     }
-    if (still) {
-      if (before->degrees[k] >= 0.0) widest = std::max(widest, before->degrees[k]);
-      continue;
-    }
-    const auto w = shots::pocketWindow(ball.pos, m.pocket, obstacles,
-                                       shots::ballBit(ball.id) | shots::ballBit(physics::kCueBall));
-    if (w) widest = std::max(widest, w->marginDegrees());
+    found[k] =
+        still ? before->window[k]
+              : shots::pocketWindow(ball.pos, m.pocket, obstacles,
+                                    shots::ballBit(ball.id) | shots::ballBit(physics::kCueBall),
+                                    position::kKnownMinWidth);
+    if (found[k]) widest = std::max(widest, found[k]->marginDegrees());
   }
   int crowd = 0;
   for (const Ball& o : table) {
@@ -177,11 +173,11 @@ double Evaluator::difficulty(const physics::TableState& table, const shots::Obst
 }
 
 double Evaluator::position(const physics::TableState& table, Vec2 cue, std::uint32_t mask,
-                           Scratch& scratch) const {
+                           Scratch& scratch, const position::KnownWindows* known) const {
   if (mask == 0) return 0.0;
   position::PixelOptions o;
   o.pocketable = mask;
-  scratch.rater.reset(table, o);
+  scratch.rater.reset(table, o, known);
   const position::PixelCell c = scratch.rater.rate(cue);
   const double sigma = std::numbers::sqrt2 * position_sigma_deg_;
   const double direct = c.margin_deg > 0.0f ? std::erf(c.margin_deg / sigma) : 0.0;
@@ -242,6 +238,7 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
                                 : targetMask(game_, post, v.open_table, !shooter_solids);
   const shots::Obstacles obstacles = shots::obstaclesOf(post);
   Moved moved_balls;
+  scratch.windows.balls = 0;
   std::uint32_t stayed = 0;  // on the table before and after, where they were
   for (const Ball& b : post) {
     if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
@@ -274,7 +271,8 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
       if (sim.summary.wasPocketed(b.id)) pocketed += before_[b.id];
       continue;
     }
-    const double d = difficulty(post, obstacles, b, &moved_balls);
+    const double d = difficulty(post, obstacles, b, &moved_balls, scratch.windows.window[b.id]);
+    scratch.windows.balls |= shots::ballBit(b.id);
     const bool eight = game_ == rules::GameType::kEightBall && b.id == physics::kEightBall;
     if (eight) eight_open = 1.0 - d;
     const bool target = (own_balls & shots::ballBit(b.id)) != 0;
@@ -294,7 +292,8 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   double term_e = opp_n ? opp_sum / opp_n : 0.0;
   if (nine) term_e = v.switch_sides && own_n ? own_sum / own_n : 0.0;
   if (v.switch_sides) {
-    const double opp_position = cue_in_play ? position(post, out.cue_rest, opp, scratch) : 1.0;
+    const double opp_position =
+        cue_in_play ? position(post, out.cue_rest, opp, scratch, &scratch.windows) : 1.0;
     out.value = p.value_lost_turn + p.lambda_b * (1.0 - opp_position) + p.lambda_e * term_e;
     if (game_ == rules::GameType::kNineBall && cue_in_play && own != 0 &&
         hooked(post, out.cue_rest, static_cast<BallId>(std::countr_zero(own)))) {
@@ -304,7 +303,8 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
     return out;
   }
   out.kept = true;
-  const double term_a = cue_in_play ? position(post, out.cue_rest, own, scratch) : 0.0;
+  const double term_a =
+      cue_in_play ? position(post, out.cue_rest, own, scratch, &scratch.windows) : 0.0;
   out.value = p.value_keep_turn + p.lambda_a * term_a + p.lambda_c * pocketed +
               p.lambda_d * term_d + p.lambda_e * term_e + p.lambda_f * moved +
               p.lambda_eight * eight_open;

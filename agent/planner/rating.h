@@ -39,6 +39,8 @@ struct Scratch {
   // Term A's indirect shots (position_indirect_below): its own, since depth 2 rates outcomes
   // while it holds `generator`'s shots.
   shots::ShotGenerator position_generator;
+  // The pocket windows the last simulated outcome's ball difficulties found, for its term A.
+  position::KnownWindows windows;
 };
 
 // What happened in one simulated outcome.
@@ -90,8 +92,9 @@ class Evaluator {
                    const physics::ShotParams& executed, Scratch& scratch) const;
 
   // The shooter's position term A for a cue ball at `cue` on `table` with targets `mask`.
+  // `known`: pocket windows of `table` already found.
   double position(const physics::TableState& table, physics::Vec2 cue, std::uint32_t mask,
-                  Scratch& scratch) const;
+                  Scratch& scratch, const position::KnownWindows* known = nullptr) const;
 
   const PlannerParams& params() const { return params_; }
 
@@ -102,18 +105,20 @@ class Evaluator {
     std::array<physics::Vec2, 2 * physics::kMaxBalls> pos{};
     int count = 0;
   };
+  // Also leaves the ball's window per pocket in `found` (pocketWindow's, the cue ball ignored).
   double difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
-                    const physics::Ball& ball, const Moved* moved) const;
+                    const physics::Ball& ball, const Moved* moved,
+                    std::array<std::optional<shots::AngleWindow>, 6>& found) const;
 
-  // Per ball id, its pocket windows before the shot (windowDegrees per pocket; the mouth as
-  // seen from it), so that after a shot only the windows a moved ball can narrow or free are
-  // computed again. The same obstacles block the same parts, so a kept window is the one
-  // pocketWindow would find, to the bit.
+  // Per ball id, its pocket windows before the shot (and the mouth as seen from it), so that
+  // after a shot only the windows a moved ball can narrow or free are computed again. The same
+  // obstacles block the same parts, so a kept window is the one pocketWindow would find, to the
+  // bit.
   struct BallWindows {
     bool kept = false;
     physics::Vec2 pos{};
     std::array<std::optional<shots::PocketWedge>, 6> wedge{};
-    std::array<double, 6> degrees{};  // the window's width, or -1 when closed
+    std::array<std::optional<shots::AngleWindow>, 6> window{};
   };
 
   const PlannerParams& params_;

@@ -45,12 +45,13 @@ float PixelGrid::maxMargin() const {
   return m;
 }
 
-void PixelRater::reset(const physics::TableState& table, const PixelOptions& options) {
+void PixelRater::reset(const physics::TableState& table, const PixelOptions& options,
+                       const KnownWindows* known) {
   options_ = options;
   cos_max_cut_ = std::cos(physics::degreesToRadians(options.max_cut_deg));
   obstacles_ = objectBalls(table);
   directPocketWays(obstacles_, options.pocketable,
-                   physics::degreesToRadians(options.min_margin_deg), direct_);
+                   physics::degreesToRadians(options.min_margin_deg), direct_, known);
   ways_.clear();
   for (const PocketWay& d : direct_) {
     Way way{d, {}, {}, shots::unitVector(d.window.right), shots::unitVector(d.window.left())};

@@ -59,7 +59,9 @@ struct PixelGrid {
 class PixelRater {
  public:
   // The table's balls other than the cue ball stay put; the cue ball is taken off the table.
-  void reset(const physics::TableState& table, const PixelOptions& options);
+  // `known`: pocket windows of `table` already found (directPocketWays).
+  void reset(const physics::TableState& table, const PixelOptions& options,
+             const KnownWindows* known = nullptr);
   // The easiest direct shot with the cue ball at `cue` (not checked for overlaps).
   PixelCell rate(Vec2 cue) const;
   // Fills `grid` (reusing its storage).

@@ -15,12 +15,23 @@ shots::Obstacles objectBalls(const physics::TableState& table) {
 }
 
 void directPocketWays(const shots::Obstacles& obstacles, std::uint32_t pocketable,
-                      double min_width_rad, std::vector<PocketWay>& ways) {
+                      double min_width_rad, std::vector<PocketWay>& ways,
+                      const KnownWindows* known) {
   ways.clear();
+  // A window is open at min_width iff its width reaches it, so a known window decides for any
+  // min_width at or above the one it was found at.
+  const bool use_known = known != nullptr && min_width_rad >= kKnownMinWidth;
   for (int i = 0; i < obstacles.count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const physics::BallId b = obstacles.id[k];
     if ((pocketable & shots::ballBit(b)) == 0) continue;
+    if (use_known && (known->balls & shots::ballBit(b)) != 0) {
+      for (const shots::PocketMouth& m : shots::pocketMouths()) {
+        const auto& w = known->window[b][static_cast<std::size_t>(m.pocket)];
+        if (w && w->width >= min_width_rad) ways.push_back({b, m.pocket, obstacles.pos[k], *w});
+      }
+      continue;
+    }
     for (const shots::PocketMouth& m : shots::pocketMouths()) {
       // "it is checked if the path for the ball into the pocket is clear" (§2.3.2): a direct
       // way, no cushion assist, as ShotGenerator's `direct` shots.
