@@ -28,6 +28,10 @@ PlannerParams depthTwo() {
   p.common_noise = true;
   p.lookahead_finalists = 3;
   p.lookahead_outcomes = 8;
+  // At any noise and ball count, with the cheap next shot (the defaults bound all three).
+  p.lookahead_min_noise = 0.0;
+  p.lookahead_max_balls = 15;
+  p.lookahead_plan_samples = 0;
   p.unlimited_shot_seconds = 600.0;  // the sample budget ends each search, never a loaded machine
   return p;
 }

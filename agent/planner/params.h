@@ -99,8 +99,8 @@ struct PlannerParams {
   // Only while the shooter has at most `lookahead_max_balls` legal balls (the 8 included; an
   // open table's are all 15), and only at a noise of at least `lookahead_min_noise` × E_FastFiz
   // (noiseScale). In 9-ball `nine_lookahead_finalists` stands in for lookahead_finalists.
-  int lookahead_finalists = 0;
-  double lookahead_min_noise = 0.0;
+  int lookahead_finalists = 6;
+  double lookahead_min_noise = 1.5;
   // Without noise every sample of a variant is the same shot, so depth 2 is exact with one
   // outcome per finalist and one sample per next shot, and cheap: it then runs over the best
   // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot, at
@@ -110,7 +110,7 @@ struct PlannerParams {
   int lookahead_candidates = 3;
   std::vector<double> lookahead_speeds{1.8, 2.6};
   int lookahead_samples = 16;
-  int lookahead_max_balls = 15;
+  int lookahead_max_balls = 3;
   // Shots followed along one sampled path from each outcome (1: the next shot only); the
   // chance is then the product of each step's, an estimate of running that many balls.
   int lookahead_depth = 1;
@@ -122,7 +122,7 @@ struct PlannerParams {
   // its depth-1 mean over all its samples plus the mean over its outcomes of (plan value −
   // depth-1 rating), a control variate (lambda_next and lambda_opponent unused). 0: the cheap
   // next shot.
-  int lookahead_plan_samples = 0;
+  int lookahead_plan_samples = 48;
   int lookahead_plan_variants = 16;
   double lambda_next = 30.0;
   double lambda_opponent = 30.0;
