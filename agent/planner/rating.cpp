@@ -129,8 +129,6 @@ Evaluator::Evaluator(const PlannerParams& params, const rules::GameState& before
       for (const shots::PocketMouth& m : shots::pocketMouths()) {
         w.wedge[static_cast<std::size_t>(m.pocket)] = shots::pocketWedge(b.pos, m.pocket, false);
       }
-      w.pos = b.pos;
-      w.kept = true;
     }
   }
 }
@@ -142,8 +140,9 @@ double Evaluator::difficulty(const physics::TableState& table, const shots::Obst
   // ball that moved blocks any part of them, before or after (the cue ball never counts).
   const BallWindows* before = nullptr;
   if (moved != nullptr) {
-    const BallWindows& w = windows_[ball.id];
-    if (w.kept && w.pos.x == ball.pos.x && w.pos.y == ball.pos.y) before = &w;
+    const Vec2 then = before_pos_[ball.id];
+    const bool was = (before_in_play_ & shots::ballBit(ball.id)) != 0;
+    if (was && then.x == ball.pos.x && then.y == ball.pos.y) before = &windows_[ball.id];
   }
   double widest = 0.0;
   for (const shots::PocketMouth& m : shots::pocketMouths()) {
@@ -242,9 +241,9 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   std::uint32_t stayed = 0;  // on the table before and after, where they were
   for (const Ball& b : post) {
     if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
+    if (!physics::isInPlay(b.state)) continue;
     const bool was = (before_in_play_ & shots::ballBit(b.id)) != 0;
     const Vec2 then = before_pos_[b.id];
-    if (!physics::isInPlay(b.state)) continue;
     if (was && then.x == b.pos.x && then.y == b.pos.y) {
       stayed |= shots::ballBit(b.id);
       continue;

@@ -115,8 +115,6 @@ class Evaluator {
   // obstacles block the same parts, so a kept window is the one pocketWindow would find, to the
   // bit.
   struct BallWindows {
-    bool kept = false;
-    physics::Vec2 pos{};
     std::array<std::optional<shots::PocketWedge>, 6> wedge{};
     std::array<std::optional<shots::AngleWindow>, 6> window{};
   };
