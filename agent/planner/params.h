@@ -100,7 +100,7 @@ struct PlannerParams {
   // open table's are all 15), and only at a noise of at least `lookahead_min_noise` × E_FastFiz
   // (noiseScale). In 9-ball `nine_lookahead_finalists` stands in for lookahead_finalists.
   int lookahead_finalists = 6;
-  double lookahead_min_noise = 1.5;
+  double lookahead_min_noise = 0.75;
   // Without noise every sample of a variant is the same shot, so depth 2 is exact with one
   // outcome per finalist and one sample per next shot, and cheap: it then runs over the best
   // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot, at
