@@ -123,7 +123,9 @@ Lookahead lookAhead(const std::vector<Variant>& variants,
   if (exact) exact_params = noiselessLookahead(configured);
   const PlannerParams& params = exact ? exact_params : configured;
   if (params.lookahead_finalists < 2 || params.lookahead_outcomes < 1 || sel.best < 0) return out;
-  if (!exact && noiseScale(noise) < params.lookahead_min_noise) return out;
+  // The form under noise needs noise: a floor of 0 must not turn it on at ×0 when
+  // noiseless_finalists is off.
+  if (!exact && (noise.isZero() || noiseScale(noise) < params.lookahead_min_noise)) return out;
   const Variant& chosen = variants[static_cast<std::size_t>(sel.best)];
   if (expired(deadline)) return out;
   const rules::GameState& from = placed[static_cast<std::size_t>(chosen.placement)];

@@ -98,13 +98,15 @@ struct PlannerParams {
   // easiest aimed at `lookahead_speeds` (m/s), the two widest sampled `lookahead_samples` times.
   // Only while the shooter has at most `lookahead_max_balls` legal balls (the 8 included; an
   // open table's are all 15), and only at a noise of at least `lookahead_min_noise` × E_FastFiz
-  // (noiseScale). In 9-ball `nine_lookahead_finalists` stands in for lookahead_finalists.
+  // (noiseScale; 0: under any noise, measured ahead at ×0.5, ×1 and ×2, planner README). In
+  // 9-ball `nine_lookahead_finalists` stands in for lookahead_finalists.
   int lookahead_finalists = 6;
-  double lookahead_min_noise = 0.75;
+  double lookahead_min_noise = 0.0;
   // Without noise every sample of a variant is the same shot, so depth 2 is exact with one
   // outcome per finalist and one sample per next shot, and cheap: it then runs over the best
-  // `noiseless_finalists` variants (0: as under noise), which avoids leaving no next shot, at
-  // every ball count (lookahead_max_balls and lookahead_min_noise are for depth 2 under noise).
+  // `noiseless_finalists` variants (0 or 1: off; the form under noise never runs without noise),
+  // which avoids leaving no next shot, at every ball count (lookahead_max_balls and
+  // lookahead_min_noise are for depth 2 under noise).
   int noiseless_finalists = 8;
   int lookahead_outcomes = 8;
   int lookahead_candidates = 3;
