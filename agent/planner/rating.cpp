@@ -138,12 +138,7 @@ double Evaluator::difficulty(const physics::TableState& table, const shots::Obst
                              std::array<std::optional<shots::AngleWindow>, 6>& found) const {
   // The windows before the shot still hold where the ball itself stands where it stood and no
   // ball that moved blocks any part of them, before or after (the cue ball never counts).
-  const BallWindows* before = nullptr;
-  if (moved != nullptr) {
-    const Vec2 then = before_pos_[ball.id];
-    const bool was = (before_in_play_ & shots::ballBit(ball.id)) != 0;
-    if (was && then.x == ball.pos.x && then.y == ball.pos.y) before = &windows_[ball.id];
-  }
+  const BallWindows* before = moved != nullptr && stoodStill(ball) ? &windows_[ball.id] : nullptr;
   double widest = 0.0;
   for (const shots::PocketMouth& m : shots::pocketMouths()) {
     const auto k = static_cast<std::size_t>(m.pocket);
@@ -242,9 +237,7 @@ Outcome Evaluator::simulate(const rules::GameState& placed, const rules::GameSho
   for (const Ball& b : post) {
     if (b.id == physics::kCueBall || b.id >= physics::kMaxBalls) continue;
     if (!physics::isInPlay(b.state)) continue;
-    const bool was = (before_in_play_ & shots::ballBit(b.id)) != 0;
-    const Vec2 then = before_pos_[b.id];
-    if (was && then.x == b.pos.x && then.y == b.pos.y) {
+    if (stoodStill(b)) {
       stayed |= shots::ballBit(b.id);
       continue;
     }

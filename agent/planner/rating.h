@@ -105,6 +105,12 @@ class Evaluator {
     std::array<physics::Vec2, 2 * physics::kMaxBalls> pos{};
     int count = 0;
   };
+  // Whether object ball `ball` was on the table before the shot at exactly where it is now.
+  bool stoodStill(const physics::Ball& ball) const {
+    const physics::Vec2 then = before_pos_[ball.id];
+    return (before_in_play_ & shots::ballBit(ball.id)) != 0 && then.x == ball.pos.x &&
+           then.y == ball.pos.y;
+  }
   // Also leaves the ball's window per pocket in `found` (pocketWindow's, the cue ball ignored).
   double difficulty(const physics::TableState& table, const shots::Obstacles& obstacles,
                     const physics::Ball& ball, const Moved* moved,
