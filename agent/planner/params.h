@@ -112,7 +112,8 @@ struct PlannerParams {
   int lookahead_candidates = 3;
   std::vector<double> lookahead_speeds{1.8, 2.6};
   int lookahead_samples = 16;
-  int lookahead_max_balls = 3;
+  // 4, not 3: from four legal balls at ×1, 571 against 559 of 600 paired games (planner README).
+  int lookahead_max_balls = 4;
   // Shots followed along one sampled path from each outcome (1: the next shot only); the
   // chance is then the product of each step's, an estimate of running that many balls.
   int lookahead_depth = 1;

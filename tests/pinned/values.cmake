@@ -10,4 +10,4 @@ set(GHOSTBALL_PINNED_BENCH_PHYSICS "caa5f53344a73d6")
 # `ghostball bench planner` (tests/data/runout_positions.txt, noise x1, seed 1, no deadline):
 # a hash of jpool's 100 decisions — parameters, called ball and pocket, cue placement,
 # decision — the same at 1 and 4 planning threads.
-set(GHOSTBALL_PINNED_PLANNER_DECISIONS "73cf4931bdc16add")
+set(GHOSTBALL_PINNED_PLANNER_DECISIONS "8ca3ac67cbd041f5")
